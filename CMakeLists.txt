@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.18)
+# Debian's VTK 9.1 config needs C enabled and MPI found before VTK, else VTK::mpi fails.
+project(cardio4d VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CARDIO4D_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CARDIO4D_BUILD_GUI "Build the GLFW/ImGui workstation window" ON)
+
+find_package(Threads REQUIRED)
+find_package(MPI COMPONENTS C)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  IOImage ImagingCore
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  InteractionStyle)
+find_package(OpenGL REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+if(CARDIO4D_BUILD_GUI)
+  find_package(glfw3 REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
+
+set(CARDIO4D_SAMPLE_DIR "${CMAKE_SOURCE_DIR}/.cache/samples" CACHE PATH
+    "Where scripts/fetch-sample-data.sh puts the real head CT and ECG")
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src)
+add_subdirectory(shaders)
+add_subdirectory(gui)
+add_subdirectory(src/app)
+
+if(CARDIO4D_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

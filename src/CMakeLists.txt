@@ -1,0 +1,23 @@
+# One library per pipeline stage; arrows point one way: core <- ecg, io <- render <- app, gui.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+add_library(cardio_core STATIC ${CORE_SOURCES})
+target_include_directories(cardio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cardio_core PUBLIC Threads::Threads nlohmann_json::nlohmann_json)
+
+file(GLOB ECG_SOURCES CONFIGURE_DEPENDS ecg/*.cpp)
+add_library(cardio_ecg STATIC ${ECG_SOURCES})
+target_link_libraries(cardio_ecg PUBLIC cardio_core PkgConfig::LIBUSB)
+
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
+add_library(cardio_io STATIC ${IO_SOURCES})
+target_link_libraries(cardio_io PUBLIC cardio_core cardio_ecg
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage OpenEXR::OpenEXR)
+
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
+add_library(cardio_render STATIC ${RENDER_SOURCES})
+target_link_libraries(cardio_render PUBLIC cardio_core cardio_io
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonTransforms
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+  VTK::InteractionStyle VTK::IOImage OpenGL::GL cardio_shaders)
+vtk_module_autoinit(TARGETS cardio_render MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)

@@ -1,0 +1,43 @@
+#pragma once
+// A 4D cardiac series: N volumes of identical geometry, each at its position in the R-R interval
+// (paper 3.6: ten phases equally spaced over one cardiac cycle).
+#include <string>
+#include <vector>
+
+#include "core/Volume.h"
+
+namespace cardio {
+
+struct CardiacPhase {
+  Volume volume;
+  double rrPercent = 0.0;  // position in the R-R interval, 0 <= p < 100
+};
+
+class PhaseSeries {
+ public:
+  explicit PhaseSeries(double rrIntervalMs = 833.0);
+
+  // Throws std::invalid_argument naming `source` if the geometry differs from phase 0's, or the
+  // R-R position is outside [0, 100) or not after the previous phase's.
+  void add(Volume volume, double rrPercent, const std::string& source = "phase");
+
+  std::size_t size() const { return phases_.size(); }
+  bool empty() const { return phases_.empty(); }
+  const CardiacPhase& phase(std::size_t k) const { return phases_.at(k); }
+  const VolumeGeometry& geometry() const;
+  double rrIntervalMs() const { return rrIntervalMs_; }
+  void setRrIntervalMs(double ms);
+  // The two phases bracketing cardiac time `fraction` of R-R (wrapping from the last phase to
+  // the first) and the blend weight of the second.
+  struct Bracket {
+    std::size_t first, second;
+    double weight;
+  };
+  Bracket bracket(double fraction) const;
+
+ private:
+  double rrIntervalMs_;
+  std::vector<CardiacPhase> phases_;
+};
+
+}  // namespace cardio

@@ -1,0 +1,52 @@
+#pragma once
+// Piecewise-linear colour and opacity over HU. Opacity is given per unit length: a node's
+// opacity is the alpha of a slab `unitDistanceMm` thick, so a renderer can turn it into an
+// extinction coefficient tau = -ln(1 - alpha) / unit and correct for any step it takes.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cardio {
+
+using Rgb = std::array<double, 3>;
+
+class TransferFunction {
+ public:
+  explicit TransferFunction(double unitDistanceMm = 1.0);
+
+  static TransferFunction preset(const std::string& name);  // throws std::invalid_argument
+  static std::vector<std::string> presetNames();
+
+  void addColor(double hu, const Rgb& rgb);
+  void addOpacity(double hu, double opacityPerUnit);
+  void clear();
+
+  Rgb color(double hu) const;
+  double opacity(double hu) const;     // per unit distance, in [0, 1)
+  double extinction(double hu) const;  // tau in 1/mm
+  // Largest opacity over [huLo, huHi]: zero means samples there are invisible, so a renderer
+  // may skip them (empty-space skipping is classified with this).
+  double maxOpacity(double huLo, double huHi) const;
+  double unitDistanceMm() const { return unitDistanceMm_; }
+  // Bumped on every change so renderers know when to rebuild tables or reclassify blocks.
+  std::uint64_t revision() const { return revision_; }
+
+  // RGB colour and tau at `size` evenly spaced HU nodes from huMin to huMax (inclusive).
+  std::vector<float> lookupTable(int size, double huMin, double huMax) const;
+
+ private:
+  struct Node {
+    double hu;
+    std::array<double, 3> value;
+  };
+  static void insert(std::vector<Node>& nodes, const Node& node);
+  static std::array<double, 3> evaluate(const std::vector<Node>& nodes, double hu);
+
+  double unitDistanceMm_;
+  std::vector<Node> color_;
+  std::vector<Node> opacity_;  // value[0] used
+  std::uint64_t revision_ = 1;
+};
+
+}  // namespace cardio
