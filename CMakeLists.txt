@@ -18,7 +18,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   IOImage ImagingCore
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  InteractionStyle)
+  InteractionStyle ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType)
 find_package(OpenGL REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

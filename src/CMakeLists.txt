@@ -18,6 +18,8 @@ add_library(cardio_render STATIC ${RENDER_SOURCES})
 target_link_libraries(cardio_render PUBLIC cardio_core cardio_io
   VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonTransforms
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
-  VTK::InteractionStyle VTK::IOImage OpenGL::GL cardio_shaders)
+  VTK::InteractionStyle VTK::IOImage VTK::ChartsCore VTK::ViewsContext2D
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType OpenGL::GL cardio_shaders)
 vtk_module_autoinit(TARGETS cardio_render MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
