@@ -9,7 +9,7 @@
 namespace cardio {
 
 struct Command {
-  std::string summary;  // one line for `cardio4d --help`
+  std::string summary;                                           // one line for `cardio4d --help`
   std::function<int(const std::vector<std::string>& args)> run;  // returns the exit status
 };
 

@@ -21,7 +21,7 @@ class PreIntegrationTable {
   const std::vector<float>& texels() const { return texels_; }
 
   struct Segment {
-    Rgb color;   // premultiplied by alpha
+    Rgb color;  // premultiplied by alpha
     double alpha;
   };
   // Exact-on-the-grid segment integral for front/back HU over `stepMm` (bilinear between nodes).

@@ -24,7 +24,7 @@
 namespace cardio {
 
 namespace {
-const unsigned char kPalette[][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44},
+const unsigned char kPalette[][3] = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},
                                      {255, 127, 14}, {148, 103, 189}, {140, 86, 75}};
 
 vtkSmartPointer<vtkTable> tableOf(const PlotSeries& s, bool logX, bool logY) {

@@ -52,7 +52,7 @@ TEST(PhaseSeries, RefusesPhasesWithDifferentGeometry) {
   s.add(Volume(cube(4)), 0, "phase 0");
   EXPECT_THROW(s.add(Volume(cube(5)), 10, "phase 1"), std::invalid_argument);
   EXPECT_THROW(s.add(Volume(cube(4, 0.5)), 10, "phase 1"), std::invalid_argument);
-  EXPECT_THROW(s.add(Volume(cube(4)), 0, "phase 1"), std::invalid_argument);   // not increasing
+  EXPECT_THROW(s.add(Volume(cube(4)), 0, "phase 1"), std::invalid_argument);    // not increasing
   EXPECT_THROW(s.add(Volume(cube(4)), 100, "phase 1"), std::invalid_argument);  // out of range
   s.add(Volume(cube(4)), 10, "phase 1");
   EXPECT_EQ(s.size(), 2u);

@@ -16,8 +16,8 @@ TEST(TransferFunction, InterpolatesColourAndOpacityLinearly) {
   EXPECT_DOUBLE_EQ(tf.opacity(50), 0.25);
   EXPECT_DOUBLE_EQ(tf.color(50)[0], 0.5);
   EXPECT_DOUBLE_EQ(tf.color(50)[1], 0.25);
-  EXPECT_DOUBLE_EQ(tf.opacity(-500), 0.0);   // clamps below
-  EXPECT_DOUBLE_EQ(tf.opacity(5000), 0.5);   // clamps above
+  EXPECT_DOUBLE_EQ(tf.opacity(-500), 0.0);  // clamps below
+  EXPECT_DOUBLE_EQ(tf.opacity(5000), 0.5);  // clamps above
   // Opacity per unit distance: tau = -ln(1 - alpha) / unit.
   EXPECT_NEAR(tf.extinction(100), std::log(2.0), 1e-12);
 }
@@ -40,7 +40,8 @@ TEST(TransferFunction, RejectsBadNodesAndPresets) {
   EXPECT_THROW(tf.addOpacity(NAN, 0.1), std::invalid_argument);
   EXPECT_THROW(TransferFunction::preset("nonsense"), std::invalid_argument);
   EXPECT_THROW(TransferFunction(0.0), std::invalid_argument);
-  for (const auto& name : TransferFunction::presetNames()) EXPECT_NO_THROW(TransferFunction::preset(name));
+  for (const auto& name : TransferFunction::presetNames())
+    EXPECT_NO_THROW(TransferFunction::preset(name));
 }
 
 TEST(TransferFunction, RevisionChangesOnEdit) {

@@ -1,0 +1,44 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/BenchmarkRecord.h"
+
+using namespace cardio;
+
+static BenchmarkRecord rec(const std::string& mapper, double step, double ms, double rmse) {
+  BenchmarkRecord r;
+  r.suite = "raycast";
+  r.dataset = "phantom";
+  r.mapper = mapper;
+  r.step = step;
+  r.ms = ms;
+  r.rmse = rmse;
+  return r;
+}
+
+TEST(BenchmarkRecord, FastestWithinIgnoresSettingsOverTheErrorBound) {
+  const std::vector<BenchmarkRecord> rs = {rec("hwrc", 2, 5, 3.0), rec("hwrc", 1, 10, 0.9),
+                                           rec("hwrc", 0.5, 20, 0.4), rec("vtk-gpu", 1, 12, 1.5),
+                                           rec("vtk-gpu", 0.5, 30, 0.8)};
+  const auto best = fastestWithin(rs, "phantom", "hwrc", 1.0);
+  ASSERT_TRUE(best);
+  EXPECT_DOUBLE_EQ(best->step, 1);
+  // hwrc at 10 ms vs vtk-gpu at 30 ms (its 12 ms setting misses the bound): 3x at matched error.
+  const auto ratio = matchedErrorRatio(rs, "phantom", "hwrc", "vtk-gpu", 1.0);
+  ASSERT_TRUE(ratio);
+  EXPECT_DOUBLE_EQ(*ratio, 3.0);
+  EXPECT_FALSE(matchedErrorRatio(rs, "phantom", "hwrc", "vtk-gpu", 0.1));
+  EXPECT_FALSE(fastestWithin(rs, "head", "hwrc", 1.0));
+}
+
+TEST(BenchmarkRecord, JsonCarriesTheContractKeys) {
+  BenchmarkRecord r = rec("softrc", 0.5, 40, 0.3);
+  r.width = r.height = 800;
+  const auto j = nlohmann::json::parse(r.toJson());
+  for (const char* key :
+       {"suite", "dataset", "mapper", "step", "size", "ms", "fps", "rmse", "max_err", "psnr"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(j["fps"].get<double>(), 25.0);
+  EXPECT_EQ(j["size"], "800x800");
+}
