@@ -1,4 +1,5 @@
-# Writes OUT: a C++ table { file name, source } for every GLSL file in FILES.
+# Writes OUT: a C++ table { file name, source } for every GLSL file in FILES. FILES is '|'-separated.
+string(REPLACE "|" ";" FILES "${FILES}")
 set(body "#include <map>\n#include <string>\nnamespace cardio {\nconst std::map<std::string, std::string>& embeddedShaders() {\n  static const std::map<std::string, std::string> table = {\n")
 foreach(f ${FILES})
   get_filename_component(name ${f} NAME)
