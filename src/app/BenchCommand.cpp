@@ -1,0 +1,198 @@
+// cardio4d bench [--suite raycast|quick] [--json] [--plot FILE.png] [overrides]: speed against
+// error, side by side in one run, with the matched-error ratios of the raycast issue.
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "ArgParser.h"
+#include "Command.h"
+#include "render/BenchmarkPlot.h"
+#include "render/RaycastBenchmark.h"
+
+namespace cardio {
+namespace {
+
+constexpr double kMatchedRmse = 1.0;  // 1/255: the issue's matched-error bound
+
+const char* kUsage =
+    "usage: cardio4d bench [--suite raycast|quick] [--json] [--plot FILE.png]\n"
+    "                      [--size WxH] [--views N] [--repeats N] [--steps a,b,...]\n"
+    "                      [--mappers a,b,...] [--presets a,b,...] [--datasets name=INPUT;...]\n"
+    "                      [--head PATH]\n"
+    "Sweeps every mapper over the sampling step on the same data and camera orbit, measures\n"
+    "each image against the converged reference and prints ms, fps, RMSE, max and PSNR\n"
+    "(0..255 scale), then per data set each mapper's fastest setting with RMSE <= 1/255 and\n"
+    "the fps ratios hwrc/vtk-gpu and softrc/vtk-cpu at that matched error.\n";
+
+std::vector<std::string> splitList(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void applyOverrides(const ArgParser& args, RaycastSuiteConfig& c) {
+  if (auto size = args.value("size")) {
+    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2 || c.width < 8 ||
+        c.height < 8 || c.width > 8192 || c.height > 8192)
+      throw UsageError("--size expects WxH, e.g. 800x800, got '" + *size + "'");
+  }
+  c.views = args.integer("views", c.views);
+  c.repeats = args.integer("repeats", c.repeats);
+  if (c.views < 1 || c.repeats < 1) throw UsageError("--views and --repeats must be >= 1");
+  if (auto s = args.value("steps")) {
+    c.steps.clear();
+    for (const auto& t : splitList(*s, ',')) {
+      try {
+        c.steps.push_back(std::stod(t));
+      } catch (const std::exception&) {
+        throw UsageError("--steps expects numbers, got '" + t + "'");
+      }
+      if (!(c.steps.back() > 0)) throw UsageError("--steps must be positive");
+    }
+  }
+  if (auto m = args.value("mappers")) c.mappers = splitList(*m, ',');
+  if (auto p = args.value("presets")) c.presets = splitList(*p, ',');
+  if (auto d = args.value("datasets")) {
+    c.datasets.clear();
+    for (const auto& item : splitList(*d, ';')) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) throw UsageError("--datasets expects name=INPUT;...");
+      c.datasets.push_back({item.substr(0, eq), item.substr(eq + 1)});
+    }
+  }
+}
+
+void printRow(const BenchmarkRecord& r) {
+  std::printf("%-20s %-8s %6.3g %9.2f %8.2f %7.3f %7.2f %6.1f\n", r.dataset.c_str(),
+              r.mapper.c_str(), r.step, r.ms, r.fps(), r.rmse, r.maxErr, r.psnr);
+  std::fflush(stdout);
+}
+
+nlohmann::json summaryOf(const std::vector<BenchmarkRecord>& records, const std::string& dataset,
+                         const std::string& suite) {
+  nlohmann::json s = {
+      {"suite", suite}, {"dataset", dataset}, {"summary", true}, {"rmse_limit", kMatchedRmse}};
+  std::map<std::string, bool> seen;
+  for (const auto& r : records)
+    if (r.dataset == dataset && !seen[r.mapper]) {
+      seen[r.mapper] = true;
+      const auto best = fastestWithin(records, dataset, r.mapper, kMatchedRmse);
+      s["fastest"][r.mapper] = best ? nlohmann::json{{"step", best->step},
+                                                     {"fps", best->fps()},
+                                                     {"rmse", best->rmse},
+                                                     {"max_err", best->maxErr}}
+                                    : nlohmann::json(nullptr);
+    }
+  auto ratio = [&](const char* a, const char* b) {
+    const auto v = matchedErrorRatio(records, dataset, a, b, kMatchedRmse);
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  s["ratio_hwrc_vs_vtk_gpu"] = ratio("hwrc", "vtk-gpu");
+  s["ratio_softrc_vs_vtk_cpu"] = ratio("softrc", "vtk-cpu");
+  return s;
+}
+
+void printSummary(const nlohmann::json& s) {
+  std::printf("\n%s: fastest setting with RMSE <= %.1f/255\n",
+              s["dataset"].get<std::string>().c_str(), kMatchedRmse);
+  for (const auto& [mapper, best] : s["fastest"].items()) {
+    if (best.is_null())
+      std::printf("  %-8s never within the bound\n", mapper.c_str());
+    else
+      std::printf("  %-8s step %-6.3g %8.2f fps  rmse %.3f  max %.2f\n", mapper.c_str(),
+                  best["step"].get<double>(), best["fps"].get<double>(), best["rmse"].get<double>(),
+                  best["max_err"].get<double>());
+  }
+  auto show = [&](const char* key, const char* label) {
+    if (s[key].is_null())
+      std::printf("  %s: n/a\n", label);
+    else
+      std::printf("  %s: %.2fx\n", label, s[key].get<double>());
+  };
+  show("ratio_hwrc_vs_vtk_gpu", "hwrc / vtk-gpu at matched error");
+  show("ratio_softrc_vs_vtk_cpu", "softrc / vtk-cpu at matched error");
+}
+
+void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<std::string>& sets,
+                const std::string& path, const std::string& suite) {
+  for (std::size_t d = 0; d < sets.size(); ++d) {
+    std::map<std::string, PlotSeries> byMapper;
+    for (const auto& r : records)
+      if (r.dataset == sets[d]) {
+        auto& s = byMapper[r.mapper];
+        s.name = r.mapper;
+        s.x.push_back(std::max(r.rmse, 1e-3));
+        s.y.push_back(r.fps());
+      }
+    std::vector<PlotSeries> series;
+    for (auto& [name, s] : byMapper) series.push_back(s);
+    std::string file = path;
+    if (d > 0) {
+      std::string tag = sets[d];
+      for (char& ch : tag)
+        if (ch == '/') ch = '-';
+      const auto dot = file.rfind('.');
+      file = file.substr(0, dot) + "-" + tag + (dot == std::string::npos ? "" : file.substr(dot));
+    }
+    writeBenchmarkPlot(series,
+                       {suite + ": " + sets[d] + " (fps against RMSE vs reference)",
+                        "RMSE vs reference (0..255 scale)", "frames per second"},
+                       file);
+    std::cerr << "bench: wrote " << file << "\n";
+  }
+}
+
+int runBench(const std::vector<std::string>& argv) {
+  const ArgParser args(argv,
+                       {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
+                        "datasets", "head"},
+                       {"json"});
+  if (args.helpRequested()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const std::string suite = args.value("suite", "raycast");
+  RaycastSuiteConfig config;
+  if (suite == "quick")
+    config = RaycastSuiteConfig::quick();
+  else if (suite == "raycast")
+    config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
+  else
+    throw UsageError("unknown suite '" + suite + "' (known: raycast, quick)");
+  applyOverrides(args, config);
+  const bool json = args.has("json");
+  if (!json)
+    std::printf("%-20s %-8s %6s %9s %8s %7s %7s %6s\n", "dataset", "mapper", "step", "ms", "fps",
+                "rmse", "max", "psnr");
+  std::vector<std::string> sets;
+  const auto records = runRaycastSuite(
+      config,
+      [&](const BenchmarkRecord& r) {
+        if (sets.empty() || sets.back() != r.dataset) sets.push_back(r.dataset);
+        if (json)
+          std::cout << r.toJson() << std::endl;
+        else
+          printRow(r);
+      },
+      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  for (const auto& d : sets) {
+    const auto s = summaryOf(records, d, config.suite);
+    if (json)
+      std::cout << s.dump() << std::endl;
+    else
+      printSummary(s);
+  }
+  if (auto plot = args.value("plot")) writePlots(records, sets, *plot, config.suite);
+  return 0;
+}
+
+}  // namespace
+}  // namespace cardio
+
+CARDIO4D_COMMAND("bench", "speed against error of every mapper (raycast, quick)", cardio::runBench);
