@@ -21,6 +21,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionStyle ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType)
 find_package(OpenGL REQUIRED)
 find_package(OpenEXR REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)

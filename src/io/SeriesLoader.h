@@ -3,11 +3,18 @@
 // volume per phase + manifest.json), a single 4D NRRD/NIfTI, or one 3D volume (a series of
 // one phase). Errors name the file and what is wrong (std::invalid_argument / runtime_error).
 #include <string>
+#include <vector>
 
 #include "core/PhaseSeries.h"
 
 namespace cardio {
 
 PhaseSeries loadSeries(const std::string& input);
+
+// Writes `series` to `path`: one .nrrd/.nii/.nii.gz file (.mha/.mhd for a single phase), or
+// else a folder of `phaseFormat` files ("mha", "mhd", "nrrd", "nii", "nii.gz") plus
+// manifest.json. Returns the paths written.
+std::vector<std::string> saveSeries(const PhaseSeries& series, const std::string& path,
+                                    const std::string& phaseFormat = "mha");
 
 }  // namespace cardio

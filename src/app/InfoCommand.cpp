@@ -1,0 +1,101 @@
+// `cardio4d info INPUT [--json]`: geometry, phases and HU range of any INPUT the loader knows.
+#include <algorithm>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "ArgParser.h"
+#include "Command.h"
+#include "io/SeriesLoader.h"
+
+namespace cardio {
+namespace {
+
+const char* const kUsage =
+    "usage: cardio4d info INPUT [--json]\n\n"
+    "Prints the dimensions, spacing, origin and direction of INPUT, its phases with their\n"
+    "R-R positions, the R-R interval, the HU range per phase and overall, and its memory size.\n"
+    "INPUT is a 4D folder (manifest.json), a .mha/.mhd/.nrrd/.nii/.nii.gz file, or\n"
+    "phantom:[key=value,...].\n"
+    "  --json  print one JSON object\n";
+
+struct SeriesInfo {
+  std::vector<int> phaseMin, phaseMax;
+  int min = 0, max = 0;
+  std::size_t bytes = 0;
+};
+
+SeriesInfo measure(const PhaseSeries& series) {
+  SeriesInfo info;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Volume& v = series.phase(k).volume;
+    const auto [lo, hi] = v.range();
+    info.phaseMin.push_back(lo);
+    info.phaseMax.push_back(hi);
+    info.bytes += v.voxelCount() * sizeof(int16_t);
+  }
+  info.min = *std::min_element(info.phaseMin.begin(), info.phaseMin.end());
+  info.max = *std::max_element(info.phaseMax.begin(), info.phaseMax.end());
+  return info;
+}
+
+void printText(const std::string& input, const PhaseSeries& series, const SeriesInfo& info) {
+  const VolumeGeometry& g = series.geometry();
+  std::cout << input << "\n  dimensions  " << g.dimensions[0] << " x " << g.dimensions[1] << " x "
+            << g.dimensions[2] << "\n  spacing     " << g.spacing[0] << " x " << g.spacing[1]
+            << " x " << g.spacing[2] << " mm\n  origin      (" << g.origin[0] << ", " << g.origin[1]
+            << ", " << g.origin[2] << ") mm\n  direction  ";
+  for (int r = 0; r < 3; ++r)
+    std::cout << " [" << g.direction[r][0] << " " << g.direction[r][1] << " " << g.direction[r][2]
+              << "]";
+  std::cout << "\n  phases      " << series.size() << " over R-R " << series.rrIntervalMs()
+            << " ms\n";
+  for (std::size_t k = 0; k < series.size(); ++k)
+    std::cout << "    phase " << k << "  " << series.phase(k).rrPercent << " %  HU "
+              << info.phaseMin[k] << " .. " << info.phaseMax[k] << "\n";
+  std::cout << "  HU range    " << info.min << " .. " << info.max << "\n  memory      "
+            << info.bytes << " bytes (" << info.bytes / (1024.0 * 1024.0) << " MiB)\n";
+}
+
+void printJson(const std::string& input, const PhaseSeries& series, const SeriesInfo& info) {
+  const VolumeGeometry& g = series.geometry();
+  std::vector<double> percent;
+  for (std::size_t k = 0; k < series.size(); ++k) percent.push_back(series.phase(k).rrPercent);
+  const nlohmann::json j = {{"input", input},
+                            {"dimensions", g.dimensions},
+                            {"spacing_mm", g.spacing},
+                            {"origin_mm", g.origin},
+                            {"direction", g.direction},
+                            {"phases", series.size()},
+                            {"phase_percent", percent},
+                            {"rr_interval_ms", series.rrIntervalMs()},
+                            {"hu_min", info.min},
+                            {"hu_max", info.max},
+                            {"phase_hu_min", info.phaseMin},
+                            {"phase_hu_max", info.phaseMax},
+                            {"bytes", info.bytes}};
+  std::cout << j.dump() << "\n";
+}
+
+int runInfo(const std::vector<std::string>& argv) {
+  const ArgParser args(argv, {}, {"json"});
+  if (args.helpRequested()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (args.positionals().size() != 1)
+    throw UsageError(std::string("expected exactly one INPUT\n") + kUsage);
+  const std::string& input = args.positionals().front();
+  const PhaseSeries series = loadSeries(input);
+  const SeriesInfo info = measure(series);
+  if (args.has("json"))
+    printJson(input, series, info);
+  else
+    printText(input, series, info);
+  return 0;
+}
+
+}  // namespace
+
+CARDIO4D_COMMAND("info", "geometry, phases and HU range of an INPUT", runInfo);
+
+}  // namespace cardio
