@@ -12,6 +12,11 @@ void EcgSignal::validate() const {
   for (std::size_t i = 0; i < millivolts.size(); ++i)
     if (!std::isfinite(millivolts[i]))
       throw std::invalid_argument(who + ": sample " + std::to_string(i) + " is not finite");
+  for (std::size_t i = 0; i < rPeakTimesS.size(); ++i)
+    if (!std::isfinite(rPeakTimesS[i]) || (i > 0 && rPeakTimesS[i] <= rPeakTimesS[i - 1]))
+      throw std::invalid_argument(who + ": R-peak times must be finite and increasing");
+  if (!rPeakIsPvc.empty() && rPeakIsPvc.size() != rPeakTimesS.size())
+    throw std::invalid_argument(who + ": one PVC flag per R peak expected");
 }
 
 }  // namespace cardio
