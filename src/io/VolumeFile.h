@@ -1,40 +1,32 @@
 #pragma once
-// CT volumes in the research formats: MetaImage (.mha, .mhd + .raw), NRRD (.nrrd) and NIfTI-1
-// (.nii, .nii.gz), 3D or 4D (NRRD and NIfTI: the fourth axis is the cardiac phase). Geometry is
-// LPS as in VolumeGeometry; NIfTI's RAS is converted both ways. Reading goes through VTK's
-// readers where they keep the geometry (VTK 9.1's MetaImage reader drops TransformMatrix and its
-// NRRD reader drops the direction, so those headers are parsed here), with every problem
-// reported as std::invalid_argument naming the file: missing, truncated (checked against the
-// file size, since VTK's readers do not report it), impossible dimensions, unsupported voxel
-// type, NaN/Inf voxels (refused, naming the voxel, never replaced).
-#include <optional>
+// CT volumes in the research formats: MetaImage (.mha, .mhd + .raw), NRRD
+// (.nrrd) and NIfTI-1
+// (.nii, .nii.gz), 3D or 4D (NRRD and NIfTI: the fourth axis is the cardiac
+// phase). Geometry is LPS as in VolumeGeometry; NIfTI's RAS is converted both
+// ways. This facade picks the format by extension and hands over to
+// MetaImageFile, NrrdFile or NiftiFile, with every problem reported as
+// std::invalid_argument naming the file: missing, truncated (checked against
+// the file size, since VTK's readers do not report it), impossible dimensions,
+// unsupported voxel type, NaN/Inf voxels (refused, naming the voxel, never
+// replaced).
 #include <string>
 #include <vector>
 
 #include "core/Volume.h"
+#include "io/VolumeStack.h"
 
 namespace cardio {
 
 enum class VolumeFormat { MetaImage, MetaImageDetached, Nrrd, Nifti, NiftiGz };
 
-// R-R timing a file may store with its phases.
-struct CardiacTiming {
-  std::vector<double> rrPercent;       // one per volume; empty when the file does not say
-  std::optional<double> rrIntervalMs;  // empty when the file does not say
-};
-
-// What one file holds: one volume (3D) or one per cardiac phase (4D), of one geometry.
-struct VolumeStack {
-  std::vector<Volume> volumes;
-  CardiacTiming timing;
-};
-
 class VolumeFile {
  public:
-  // Throws std::invalid_argument naming `path` when its extension is none of the formats.
+  // Throws std::invalid_argument naming `path` when its extension is none of
+  // the formats.
   static VolumeFormat formatOf(const std::string& path);
   static bool hasVolumeExtension(const std::string& path);
-  // "mha", "mhd", "nrrd", "nii", "nii.gz"; parseFormat is the inverse and throws for others.
+  // "mha", "mhd", "nrrd", "nii", "nii.gz"; parseFormat is the inverse and
+  // throws for others.
   static std::string extension(VolumeFormat format);
   static VolumeFormat parseFormat(const std::string& extension);
   static bool holdsSeries(VolumeFormat format) {
@@ -45,9 +37,10 @@ class VolumeFile {
   // Exactly one 3D volume: a 4D file is refused.
   static Volume readVolume(const std::string& path);
 
-  // int16 voxels bit-exact, geometry exact (NIfTI: to float precision). More than one volume
-  // makes a 4D file (NRRD, NIfTI only); `timing` is stored where the format can hold it (NIfTI
-  // keeps unequal R-R positions in its 80-character description, else refuses them).
+  // int16 voxels bit-exact, geometry exact (NIfTI: to float precision). More
+  // than one volume makes a 4D file (NRRD, NIfTI only); `timing` is stored
+  // where the format can hold it (NIfTI keeps unequal R-R positions in its
+  // 80-character description, else refuses them).
   static void write(const std::vector<const Volume*>& volumes, const CardiacTiming& timing,
                     const std::string& path);
   static void write(const Volume& volume, const std::string& path);
