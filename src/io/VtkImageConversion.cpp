@@ -1,5 +1,7 @@
 #include "io/VtkImageConversion.h"
 
+#include "io/VtkImageGeometry.h"
+
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
@@ -60,13 +62,7 @@ std::string voxelName(const VolumeGeometry& g, std::size_t index) {
 vtkSmartPointer<vtkImageData> toVtkImage(const Volume& volume) {
   const VolumeGeometry& g = volume.geometry();
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(g.dimensions[0], g.dimensions[1], g.dimensions[2]);
-  image->SetSpacing(g.spacing.data());
-  image->SetOrigin(g.origin.data());
-  double m[9];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m[3 * r + c] = g.direction[r][c];
-  image->SetDirectionMatrix(m);
+  VtkImageGeometry::apply(image, g);
   image->AllocateScalars(VTK_SHORT, 1);
   std::memcpy(image->GetScalarPointer(), volume.data(), volume.voxelCount() * sizeof(int16_t));
   return image;
