@@ -1,0 +1,88 @@
+// `cardio4d render INPUT --out FILE.png|.exr ...`: one frame of one phase by any mapper.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "ArgParser.h"
+#include "Command.h"
+#include "io/ImageFile.h"
+#include "io/SeriesLoader.h"
+#include "render/OffscreenRender.h"
+
+namespace cardio {
+
+namespace {
+
+const char* kUsage =
+    "usage: cardio4d render INPUT --out FILE.png|.exr [--phase K] [--mapper M] [--step S]\n"
+    "                [--size WxH] [--view azimuth,elevation,zoom[,parallel]] [--tf PRESET]\n"
+    "                [--blend composite|mip|minip] [--repeats N] [--json]\n";
+
+void parseSize(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  std::size_t usedW = 0, usedH = 0;
+  try {
+    if (x != std::string::npos) {
+      width = std::stoi(text.substr(0, x), &usedW);
+      height = std::stoi(text.substr(x + 1), &usedH);
+    }
+  } catch (const std::exception&) {
+    usedW = 0;
+  }
+  if (x == std::string::npos || usedW != x || usedH != text.size() - x - 1 || width <= 0 ||
+      height <= 0 || width > 16384 || height > 16384)
+    throw UsageError("bad --size '" + text + "' (expected WxH, e.g. 400x400)");
+}
+
+int runRender(const std::vector<std::string>& args) {
+  const ArgParser p(
+      args, {"out", "phase", "mapper", "step", "size", "view", "tf", "blend", "repeats"}, {"json"});
+  if (p.helpRequested()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (p.positionals().size() != 1) throw UsageError(std::string("need one INPUT\n") + kUsage);
+  const auto out = p.value("out");
+  if (!out) throw UsageError(std::string("--out FILE is required\n") + kUsage);
+
+  RenderRequest request;
+  request.mapper = p.value("mapper", "softrc");
+  if (!mapperTable().count(request.mapper)) {
+    std::string known;
+    for (const auto& name : mapperNames()) known += " " + name;
+    throw UsageError("unknown --mapper '" + request.mapper + "' (known:" + known + ")");
+  }
+  request.step = p.number("step", request.step);
+  parseSize(p.value("size", "400x400"), request.width, request.height);
+  if (const auto view = p.value("view")) request.view = ViewSpec::parse(*view);
+  request.blend = parseBlendMode(p.value("blend", "composite"));
+  request.repeats = p.integer("repeats", 1);
+  const TransferFunction tf = TransferFunction::preset(p.value("tf", "cardiac"));
+
+  const PhaseSeries series = loadSeries(p.positionals()[0]);
+  const int phase = p.integer("phase", 0);
+  if (phase < 0 || static_cast<std::size_t>(phase) >= series.size())
+    throw UsageError("--phase " + std::to_string(phase) + " out of range: " + p.positionals()[0] +
+                     " has " + std::to_string(series.size()) + " phase(s)");
+
+  const RenderResult result = renderTimed(series.phase(phase).volume, tf, request);
+  writeImage(result.image, *out);
+  if (p.has("json")) {
+    nlohmann::json j = {
+        {"mapper", request.mapper},
+        {"step", result.step},
+        {"size", std::to_string(request.width) + "x" + std::to_string(request.height)},
+        {"ms", result.milliseconds},
+        {"output", *out}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << request.mapper << ": " << request.width << "x" << request.height << " in "
+              << result.milliseconds << " ms -> " << *out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+CARDIO4D_COMMAND("render", "render one phase to PNG/EXR with any mapper", runRender);
+
+}  // namespace cardio

@@ -1,0 +1,184 @@
+#include "render/OffscreenRender.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <vtkCamera.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkFloatArray.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include "io/VtkImageConversion.h"
+#include "render/VtkVolumeProperty.h"
+
+namespace cardio {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <typename Render>
+double medianMilliseconds(int repeats, Render render) {
+  std::vector<double> ms;
+  for (int r = 0; r < std::max(repeats, 1); ++r) {
+    const auto start = Clock::now();
+    render();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  return ms[ms.size() / 2];
+}
+
+RenderResult renderSoftware(const Volume& volume, const TransferFunction& tf,
+                            const RenderRequest& request, RaycastSettings settings) {
+  const SoftwareRaycaster raycaster(volume, tf);
+  const auto camera = makeCamera(volume.geometry(), request.view);
+  const RayCamera rays = rayCamera(camera, request.width, request.height);
+  settings.blend = request.blend;
+  settings.background = request.background;
+  RenderResult result;
+  result.step = settings.stepVoxels;
+  result.milliseconds =
+      medianMilliseconds(request.repeats, [&] { result.image = raycaster.render(rays, settings); });
+  return result;
+}
+
+RenderResult renderSoftrc(const Volume& volume, const TransferFunction& tf,
+                          const RenderRequest& request) {
+  RaycastSettings settings;
+  settings.stepVoxels = request.step;
+  settings.earlyTermination = request.earlyTermination;
+  settings.jitter = request.jitter;
+  return renderSoftware(volume, tf, request, settings);
+}
+
+RenderResult renderReference(const Volume& volume, const TransferFunction& tf,
+                             const RenderRequest& request) {
+  return renderSoftware(volume, tf, request, RaycastSettings::reference());
+}
+
+// Renders with a VTK volume mapper in an off-screen window; the first render (texture upload,
+// shader compilation) is not timed.
+RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
+                           const RenderRequest& request, vtkVolumeMapper* mapper) {
+  const auto image = toVtkImage(volume);
+  mapper->SetInputData(image);
+  switch (request.blend) {
+    case BlendMode::Mip:
+      mapper->SetBlendModeToMaximumIntensity();
+      break;
+    case BlendMode::MinIp:
+      mapper->SetBlendModeToMinimumIntensity();
+      break;
+    default:
+      mapper->SetBlendModeToComposite();
+  }
+  vtkNew<vtkVolume> actor;
+  actor->SetMapper(mapper);
+  actor->SetProperty(makeVolumeProperty(tf));
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(actor);
+  renderer->SetBackground(request.background[0], request.background[1], request.background[2]);
+  renderer->SetBackgroundAlpha(0.0);
+  renderer->SetActiveCamera(makeCamera(volume.geometry(), request.view));
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetAlphaBitPlanes(1);
+  window->SetMultiSamples(0);
+  window->SetSize(request.width, request.height);
+  window->AddRenderer(renderer);
+  auto render = [&] {
+    window->Render();
+    window->WaitForCompletion();
+  };
+  render();
+  RenderResult result;
+  result.step = request.step;
+  result.milliseconds = medianMilliseconds(request.repeats, render);
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, request.width - 1, request.height - 1, 0, pixels);
+  result.image = RgbaImage(request.width, request.height);
+  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * result.image.pixelCount(),
+            result.image.rgba().begin());
+  return result;
+}
+
+double stepMm(const Volume& volume, const RenderRequest& request) {
+  const Vec3& s = volume.spacing();
+  return request.step * std::min({s[0], s[1], s[2]});
+}
+
+RenderResult renderVtkGpu(const Volume& volume, const TransferFunction& tf,
+                          const RenderRequest& request) {
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetLockSampleDistanceToInputSpacing(0);
+  mapper->SetSampleDistance(stepMm(volume, request));
+  mapper->SetUseJittering(0);
+  return renderWithVtk(volume, tf, request, mapper);
+}
+
+RenderResult renderVtkCpu(const Volume& volume, const TransferFunction& tf,
+                          const RenderRequest& request) {
+  vtkNew<vtkFixedPointVolumeRayCastMapper> mapper;
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->LockSampleDistanceToInputSpacingOff();
+  mapper->SetSampleDistance(stepMm(volume, request));
+  mapper->SetInteractiveSampleDistance(stepMm(volume, request));
+  mapper->SetImageSampleDistance(1.0);
+  return renderWithVtk(volume, tf, request, mapper);
+}
+
+void validate(const RenderRequest& r) {
+  if (!(r.step > 0) || !std::isfinite(r.step))
+    throw std::invalid_argument("render: step must be a positive number of voxels");
+  if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
+    throw std::invalid_argument("render: bad image size " + std::to_string(r.width) + "x" +
+                                std::to_string(r.height));
+  if (r.repeats < 1) throw std::invalid_argument("render: repeats must be at least 1");
+}
+
+}  // namespace
+
+const std::map<std::string, MapperFunction>& mapperTable() {
+  static const std::map<std::string, MapperFunction> table = {
+      {"softrc", renderSoftrc},
+      {"reference", renderReference},
+      {"vtk-gpu", renderVtkGpu},
+      {"vtk-cpu", renderVtkCpu},
+  };
+  return table;
+}
+
+std::vector<std::string> mapperNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, fn] : mapperTable()) names.push_back(name);
+  return names;
+}
+
+RenderResult renderTimed(const Volume& volume, const TransferFunction& tf,
+                         const RenderRequest& request) {
+  const auto it = mapperTable().find(request.mapper);
+  if (it == mapperTable().end()) {
+    std::string known;
+    for (const auto& name : mapperNames()) known += (known.empty() ? "" : ", ") + name;
+    throw std::invalid_argument("unknown mapper '" + request.mapper + "' (known: " + known + ")");
+  }
+  validate(request);
+  return it->second(volume, tf, request);
+}
+
+RgbaImage renderImage(const Volume& volume, const TransferFunction& tf,
+                      const RenderRequest& request) {
+  return renderTimed(volume, tf, request).image;
+}
+
+}  // namespace cardio

@@ -1,0 +1,49 @@
+#pragma once
+// One rendering of one volume by any of cardio4d's mappers, off screen, read back as linear
+// float RGBA, with the same camera (CameraSetup) and background for all of them, and its wall
+// time: the `render` command, the cross-validation tests and the benchmark all go through here.
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/RgbaImage.h"
+#include "core/TransferFunction.h"
+#include "core/Volume.h"
+#include "render/CameraSetup.h"
+#include "render/SoftwareRaycaster.h"
+
+namespace cardio {
+
+struct RenderRequest {
+  std::string mapper = "softrc";  // a key of mapperTable()
+  double step = 0.5;              // voxels of the smallest spacing
+  int width = 400, height = 400;
+  ViewSpec view;
+  BlendMode blend = BlendMode::Composite;
+  Rgb background{0.0, 0.0, 0.0};
+  double earlyTermination = 0.99;
+  bool jitter = true;
+  int repeats = 1;  // timed renders; the reported time is their median
+};
+
+struct RenderResult {
+  RgbaImage image;
+  double milliseconds = 0.0;  // median wall time of one render (set-up and uploads excluded)
+  double step = 0.0;          // the step actually used, voxels
+};
+
+using MapperFunction =
+    std::function<RenderResult(const Volume&, const TransferFunction&, const RenderRequest&)>;
+
+// Mapper name -> renderer: "softrc", "reference", "vtk-gpu", "vtk-cpu".
+const std::map<std::string, MapperFunction>& mapperTable();
+std::vector<std::string> mapperNames();
+
+// Throws std::invalid_argument for an unknown mapper or bad request values.
+RenderResult renderTimed(const Volume& volume, const TransferFunction& tf,
+                         const RenderRequest& request);
+RgbaImage renderImage(const Volume& volume, const TransferFunction& tf,
+                      const RenderRequest& request);
+
+}  // namespace cardio
