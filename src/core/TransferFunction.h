@@ -35,11 +35,16 @@ class TransferFunction {
   // RGB colour and tau at `size` evenly spaced HU nodes from huMin to huMax (inclusive).
   std::vector<float> lookupTable(int size, double huMin, double huMax) const;
 
- private:
+  // The nodes in HU order, for handing the same function to VTK's mappers. Colour nodes hold
+  // r, g, b; opacity nodes hold the opacity per unit distance in value[0].
   struct Node {
     double hu;
     std::array<double, 3> value;
   };
+  const std::vector<Node>& colorNodes() const { return color_; }
+  const std::vector<Node>& opacityNodes() const { return opacity_; }
+
+ private:
   static void insert(std::vector<Node>& nodes, const Node& node);
   static std::array<double, 3> evaluate(const std::vector<Node>& nodes, double hu);
 
