@@ -1,0 +1,43 @@
+#pragma once
+// The per-frame uniforms of HWRC's raycast program: camera (inverse composite projection and
+// viewport), volume placement (world -> index matrix, box, dimensions), clipping planes and
+// sampling settings. Matrices are formed in double and handed to GLSL column-major.
+#include <array>
+
+class vtkPlaneCollection;
+class vtkRenderer;
+class vtkShaderProgram;
+
+namespace cardio {
+
+class RaycastGeometry;
+
+// Sampling settings read by every variant (blend mode, skipping and shading are #defines).
+struct RaycastSampling {
+  double stepMm;
+  double earlyTermination;
+  bool jitter;
+  std::array<double, 4> lighting;  // ambient, diffuse, specular, specular power
+};
+
+class RaycastUniforms {
+ public:
+  explicit RaycastUniforms(vtkShaderProgram* program) : program_(program) {}
+
+  // viewport: x, y, width, height in window pixels (vtkRenderer::GetTiledSizeAndOrigin).
+  void setCamera(vtkRenderer* renderer, const std::array<int, 4>& viewport);
+  void setVolume(const RaycastGeometry& geometry, const double boxLow[3], const double boxHigh[3],
+                 const std::array<int, 3>& blockCounts);
+  // World-space planes; at most 6 are used (VTK's limit for mappers).
+  void setClipping(vtkPlaneCollection* planes);
+  void setSampling(const RaycastSampling& sampling);
+  // Texture units of the samplers.
+  void setTextureUnits(int volume, int preIntegrated, int classification, int depth, int blocks);
+
+ private:
+  void setMatrix(const char* name, const std::array<double, 16>& rowMajor);
+
+  vtkShaderProgram* program_;
+};
+
+}  // namespace cardio

@@ -1,0 +1,228 @@
+#include "render/vtkCardiacRaycastMapper.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
+#include <vtkPointData.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <vtk_glew.h>
+
+#include <stdexcept>
+
+#include "render/RaycastDepthTexture.h"
+#include "render/RaycastEmptySpace.h"
+#include "render/RaycastGeometry.h"
+#include "render/RaycastProgram.h"
+#include "render/RaycastTransferTables.h"
+#include "render/RaycastUniforms.h"
+#include "render/RaycastVolumeTexture.h"
+
+vtkStandardNewMacro(vtkCardiacRaycastMapper);
+
+vtkCardiacRaycastMapper::vtkCardiacRaycastMapper()
+    : Program(std::make_unique<cardio::RaycastProgram>()),
+      VolumeTexture(std::make_unique<cardio::RaycastVolumeTexture>()),
+      Tables(std::make_unique<cardio::RaycastTransferTables>()),
+      EmptySpace(std::make_unique<cardio::RaycastEmptySpace>()),
+      Depth(std::make_unique<cardio::RaycastDepthTexture>()) {
+  this->TransferFunctionTime.Modified();
+}
+
+vtkCardiacRaycastMapper::~vtkCardiacRaycastMapper() = default;
+
+void vtkCardiacRaycastMapper::SetTransferFunction(const cardio::TransferFunction& tf) {
+  this->TransferFunction = tf;
+  this->TransferFunctionTime.Modified();
+  this->Modified();
+}
+
+void vtkCardiacRaycastMapper::SetFragmentShader(const std::string& name) {
+  // The old quad helper releases its GL objects itself, making its window current to do so.
+  this->Program = std::make_unique<cardio::RaycastProgram>(name);
+  this->Modified();
+}
+
+int vtkCardiacRaycastMapper::GetVolumeUploadCount() const {
+  return this->VolumeTexture->uploadCount();
+}
+
+int vtkCardiacRaycastMapper::GetTableBuildCount() const { return this->Tables->buildCount(); }
+
+bool vtkCardiacRaycastMapper::IsSupported(vtkRenderWindow* window) {
+  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!gl) return false;
+  gl->Initialize();
+  gl->MakeCurrent();
+  cardio::RaycastProgram program;
+  const bool ok = program.prepare(gl, VariantDefines(COMPOSITE_BLEND, true, false)).empty();
+  program.release(gl);
+  return ok;
+}
+
+std::string vtkCardiacRaycastMapper::VariantDefines(int blendMode, bool skipEmpty, bool shading) {
+  const int mode = blendMode == MAXIMUM_INTENSITY_BLEND   ? 1
+                   : blendMode == MINIMUM_INTENSITY_BLEND ? 2
+                                                          : 0;
+  return "#define BLEND_MODE " + std::to_string(mode) + "\n#define SKIP_EMPTY " +
+         std::to_string(skipEmpty ? 1 : 0) + "\n#define SHADING " +
+         std::to_string(shading ? 1 : 0) + "\n";
+}
+
+void vtkCardiacRaycastMapper::Fail(const std::string& message) {
+  if (message != this->LastError) vtkErrorMacro(<< message);
+  this->LastError = message;
+}
+
+vtkImageData* vtkCardiacRaycastMapper::ValidatedInput() {
+  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  if (!image) {
+    this->Fail("HWRC: no vtkImageData input");
+    return nullptr;
+  }
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetDataType() != VTK_SHORT || scalars->GetNumberOfComponents() != 1) {
+    this->Fail("HWRC: the input must hold one VTK_SHORT (int16 HU) component per voxel");
+    return nullptr;
+  }
+  const int mode = this->GetBlendMode();
+  if (mode != COMPOSITE_BLEND && mode != MAXIMUM_INTENSITY_BLEND &&
+      mode != MINIMUM_INTENSITY_BLEND) {
+    this->Fail("HWRC: only composite, MIP and MinIP blend modes are implemented");
+    return nullptr;
+  }
+  return image;
+}
+
+bool vtkCardiacRaycastMapper::PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) {
+  const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;
+  const std::string problem =
+      this->Program->prepare(window, VariantDefines(this->GetBlendMode(), skip, this->Shading));
+  if (!problem.empty()) {
+    this->Fail(problem);
+    return false;
+  }
+  try {
+    this->VolumeTexture->update(window, image);
+    if (this->TransferFunctionTime > this->TablesTime ||
+        !this->Tables->preIntegrated()->GetHandle()) {
+      this->Tables->update(window, this->TransferFunction);
+      this->TablesTime.Modified();
+    }
+    if (skip)
+      this->EmptySpace->update(window, image, this->VolumeTexture->uploadCount(),
+                               this->TransferFunction, this->TransferFunctionTime.GetMTime(),
+                               cardio::RaycastTransferTables::binWidth());
+  } catch (const std::exception& e) {
+    this->Fail(e.what());
+    return false;
+  }
+  return true;
+}
+
+void vtkCardiacRaycastMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window) {
+    this->Fail("HWRC: needs an OpenGL render window");
+    return;
+  }
+  vtkImageData* image = this->ValidatedInput();
+  if (!image) return;
+  window->MakeCurrent();
+  if (!this->PrepareResources(window, image)) return;
+  this->Draw(renderer, volume, image);
+  this->LastError.clear();
+}
+
+void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) {
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  std::array<int, 4> viewport;
+  renderer->GetTiledSizeAndOrigin(&viewport[2], &viewport[3], &viewport[0], &viewport[1]);
+  if (viewport[2] < 1 || viewport[3] < 1) return;
+  this->Depth->capture(window, viewport[0], viewport[1], viewport[2], viewport[3]);
+
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  // Premultiplied over: pixel = C + (1 - A) * what is already there.
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDepthMask(GL_FALSE);
+
+  vtkShaderProgram* program = this->Program->bind(window);
+  const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;
+  vtkTextureObject* textures[5] = {this->VolumeTexture->texture(), this->Tables->preIntegrated(),
+                                   this->Tables->classification(), this->Depth->texture(),
+                                   skip ? this->EmptySpace->flags() : nullptr};
+  for (vtkTextureObject* t : textures)
+    if (t) t->Activate();
+  // Without skipping the block sampler shares the volume's unit (both are 3D samplers).
+  const int volumeUnit = textures[0]->GetTextureUnit();
+  cardio::RaycastUniforms uniforms(program);
+  uniforms.setTextureUnits(volumeUnit, textures[1]->GetTextureUnit(), textures[2]->GetTextureUnit(),
+                           textures[3]->GetTextureUnit(),
+                           skip ? textures[4]->GetTextureUnit() : volumeUnit);
+
+  const cardio::RaycastGeometry geometry(image, volume);
+  double low[3], high[3];
+  geometry.box(this, image, low, high);
+  const std::array<int, 3> blocks =
+      skip ? this->EmptySpace->grid()->blockCounts() : std::array<int, 3>{1, 1, 1};
+  uniforms.setCamera(renderer, viewport);
+  uniforms.setVolume(geometry, low, high, blocks);
+  uniforms.setClipping(this->GetClippingPlanes());
+  vtkVolumeProperty* property = volume->GetProperty();
+  uniforms.setSampling({this->SampleStep * geometry.smallestSpacing(),
+                        this->EarlyRayTermination,
+                        this->Jitter,
+                        {property->GetAmbient(), property->GetDiffuse(), property->GetSpecular(),
+                         property->GetSpecularPower()}});
+  this->Program->draw();
+
+  for (vtkTextureObject* t : textures)
+    if (t) t->Deactivate();
+}
+
+double* vtkCardiacRaycastMapper::GetBounds() {
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  if (!image) {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
+  cardio::RaycastGeometry::dataBounds(image, this->Bounds);
+  return this->Bounds;
+}
+
+void vtkCardiacRaycastMapper::ReleaseGraphicsResources(vtkWindow* window) {
+  this->Program->release(window);
+  this->VolumeTexture->release(window);
+  this->Tables->release(window);
+  this->EmptySpace->release(window);
+  this->Depth->release(window);
+  this->TablesTime = vtkTimeStamp();
+}
+
+void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleStep: " << this->SampleStep << " voxels\n"
+     << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n"
+     << indent << "Jitter: " << (this->Jitter ? "on" : "off") << "\n"
+     << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "on" : "off") << "\n"
+     << indent << "Shading: " << (this->Shading ? "on" : "off") << "\n"
+     << indent << "TransferFunction revision: " << this->TransferFunction.revision() << "\n"
+     << indent << "VolumeUploadCount: " << this->GetVolumeUploadCount() << "\n"
+     << indent << "TableBuildCount: " << this->GetTableBuildCount() << "\n"
+     << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
+}
