@@ -1,0 +1,27 @@
+#pragma once
+// The workstation's Dear ImGui panel: phase (k / N, R-R %), cardiac time, smoothed frame rate,
+// an editable heart rate that sets the cine rate, play/pause and the transfer-function preset.
+#include <string>
+#include <vector>
+
+#include "core/CineClock.h"
+
+namespace cardio {
+
+class CardiacScene;
+
+class ViewerPanel {
+ public:
+  ViewerPanel();
+
+  // Draws the panel inside the current ImGui frame and applies what the user changed to the
+  // clock and the scene.
+  void draw(CineClock& clock, CardiacScene& scene, double framesPerSecond,
+            CineClock::Clock::time_point now);
+
+ private:
+  std::vector<std::string> presetNames_;
+  int preset_ = 0;
+};
+
+}  // namespace cardio

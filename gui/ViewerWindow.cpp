@@ -1,0 +1,219 @@
+#include "ViewerWindow.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <iostream>
+
+#include "render/CardiacScene.h"
+
+namespace cardio {
+namespace {
+
+std::string lastGlfwError;
+
+void recordGlfwError(int, const char* description) { lastGlfwError = description; }
+
+std::vector<double> phasePercents(const CardiacScene& scene) {
+  std::vector<double> percent;
+  for (std::size_t k = 0; k < scene.phaseCount(); ++k) percent.push_back(scene.phasePercent(k));
+  return percent;
+}
+
+GLFWwindow* createWindow(const ViewerWindowOptions& options, bool stereo) {
+  glfwDefaultWindowHints();
+  // VTK 9.1's OpenGL2 backend needs a 3.2 core context.
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 2);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_STEREO, stereo ? GLFW_TRUE : GLFW_FALSE);
+  return glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+}
+
+}  // namespace
+
+ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& options)
+    : scene_(scene),
+      exitAfterFrames_(options.exitAfterFrames),
+      clock_(phasePercents(scene), 60000.0 / scene.rrIntervalMs(), CineClock::Clock::now()),
+      camera_(scene.renderer()) {
+  openWindow(options);
+  bridgeVtk();
+  initImGui();
+}
+
+ViewerWindow::~ViewerWindow() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  // VTK frees its GL resources while the context still exists.
+  renderWindow_->RemoveRenderer(scene_.renderer());
+  renderWindow_->Finalize();
+  renderWindow_ = nullptr;
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+void ViewerWindow::openWindow(const ViewerWindowOptions& options) {
+  glfwSetErrorCallback(recordGlfwError);
+  if (!glfwInit()) throw NoWindowError("no display (GLFW: " + lastGlfwError + ")");
+  if (options.quadBufferStereo) {
+    window_ = createWindow(options, true);
+    if (!window_)
+      std::cerr << "view: quad-buffer stereo is not available on this display (" << lastGlfwError
+                << "): showing mono\n";
+    stereo_ = window_ != nullptr;
+  }
+  if (!window_) window_ = createWindow(options, false);
+  if (!window_) {
+    const std::string why = lastGlfwError;
+    glfwTerminate();
+    throw NoWindowError("cannot open an OpenGL 3.2 core window (GLFW: " + why + ")");
+  }
+  glfwSetWindowUserPointer(window_, this);
+  glfwGetCursorPos(window_, &cursorX_, &cursorY_);
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  // Ours first: ImGui's backend chains to them after it has seen the event.
+  glfwSetKeyCallback(window_, onKey);
+  glfwSetMouseButtonCallback(window_, onMouseButton);
+  glfwSetCursorPosCallback(window_, onCursor);
+  glfwSetScrollCallback(window_, onScroll);
+}
+
+void ViewerWindow::bridgeVtk() {
+  renderWindow_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  renderWindow_->SetOwnContext(false);
+  // GLFW's context stays current for the whole run: there is only this window.
+  renderWindow_->SetIsCurrent(true);
+  renderWindow_->SetFrameBlitModeToBlitToCurrent();
+  if (stereo_) {
+    renderWindow_->SetStereoCapableWindow(1);
+    renderWindow_->SetStereoTypeToCrystalEyes();
+    renderWindow_->SetStereoRender(1);
+  }
+  renderWindow_->InitializeFromCurrentContext();
+  renderWindow_->AddRenderer(scene_.renderer());
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  renderWindow_->SetSize(width, height);
+}
+
+void ViewerWindow::initImGui() {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 4.0f;
+  ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 0.85f;
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 150");
+}
+
+ViewerWindow& ViewerWindow::of(GLFWwindow* window) {
+  return *static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
+}
+
+void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
+  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+  ViewerWindow& self = of(window);
+  const auto now = CineClock::Clock::now();
+  switch (key) {
+    case GLFW_KEY_SPACE:
+      if (action != GLFW_PRESS) break;
+      if (self.clock_.paused())
+        self.clock_.resume(now);
+      else
+        self.clock_.pause(now);
+      break;
+    case GLFW_KEY_LEFT:
+      self.clock_.stepPhase(-1);
+      break;
+    case GLFW_KEY_RIGHT:
+      self.clock_.stepPhase(1);
+      break;
+    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_Q:
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+      break;
+    default:
+      break;
+  }
+}
+
+void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
+  ViewerWindow& self = of(window);
+  if (action == GLFW_RELEASE) {
+    self.camera_.end();
+    return;
+  }
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  using Drag = CameraControl::Drag;
+  Drag drag = Drag::none;
+  if (button == GLFW_MOUSE_BUTTON_LEFT)
+    drag = (mods & GLFW_MOD_SHIFT) ? Drag::pan : Drag::rotate;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT)
+    drag = Drag::dolly;
+  else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
+    drag = Drag::pan;
+  // Where the cursor was when the button went down, not where it is now: a slow frame
+  // delivers a whole drag in one poll.
+  self.camera_.begin(drag, self.cursorX_, self.cursorY_);
+}
+
+void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {
+  ViewerWindow& self = of(window);
+  self.cursorX_ = x;
+  self.cursorY_ = y;
+  if (!self.camera_.dragging()) return;
+  int width = 0, height = 0;
+  glfwGetWindowSize(window, &width, &height);
+  self.camera_.moveTo(x, y, height);
+}
+
+void ViewerWindow::onScroll(GLFWwindow* window, double, double dy) {
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  of(window).camera_.wheel(dy);
+}
+
+void ViewerWindow::drawFrame(CineClock::Clock::time_point now) {
+  scene_.showPhase(clock_.phaseIndex(now));
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  const int* size = renderWindow_->GetSize();
+  if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
+  renderWindow_->Render();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
+  panel_.draw(clock_, scene_, fps, now);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  glfwSwapBuffers(window_);
+}
+
+int ViewerWindow::run() {
+  auto last = CineClock::Clock::now();
+  for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {
+    if (exitAfterFrames_ > 0 && frame >= exitAfterFrames_) break;
+    glfwPollEvents();
+    const auto now = CineClock::Clock::now();
+    const double seconds = std::chrono::duration<double>(now - last).count();
+    last = now;
+    // Exponential smoothing over roughly the last ten frames.
+    smoothedFrameSeconds_ =
+        smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
+    drawFrame(now);
+  }
+  return 0;
+}
+
+}  // namespace cardio

@@ -1,0 +1,74 @@
+#pragma once
+// The workstation window: GLFW owns the window and its OpenGL context, VTK draws the scene
+// into it through vtkGenericOpenGLRenderWindow, the ImGui panel is drawn on top, and the
+// phantom beats on a CineClock. Mouse and keys go to ImGui first, then to the camera.
+#include <vtkSmartPointer.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "CameraControl.h"
+#include "ViewerPanel.h"
+#include "core/CineClock.h"
+
+struct GLFWwindow;
+class vtkGenericOpenGLRenderWindow;
+
+namespace cardio {
+
+class CardiacScene;
+
+struct ViewerWindowOptions {
+  int width = 1200;
+  int height = 900;
+  std::string title = "cardio4d";
+  bool quadBufferStereo = false;  // ask for a GLFW_STEREO visual (shutter glasses)
+  int exitAfterFrames = 0;        // > 0: close after that many frames (tests drive the window)
+};
+
+// No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
+// rendering offscreen.
+struct NoWindowError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class ViewerWindow {
+ public:
+  // Opens the window; throws NoWindowError naming why it could not. When quad-buffer stereo
+  // is asked for but the display has no stereo visual, opens a mono window and says so on
+  // stderr.
+  ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& options);
+  ~ViewerWindow();
+  ViewerWindow(const ViewerWindow&) = delete;
+  ViewerWindow& operator=(const ViewerWindow&) = delete;
+
+  bool quadBufferStereo() const { return stereo_; }
+  // The main loop until the window closes (Esc, q, the close button) or exitAfterFrames;
+  // returns the exit status.
+  int run();
+
+ private:
+  static ViewerWindow& of(GLFWwindow* window);
+  static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+  static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+  static void onCursor(GLFWwindow* window, double x, double y);
+  static void onScroll(GLFWwindow* window, double dx, double dy);
+
+  void openWindow(const ViewerWindowOptions& options);
+  void bridgeVtk();
+  void initImGui();
+  void drawFrame(CineClock::Clock::time_point now);
+
+  CardiacScene& scene_;
+  int exitAfterFrames_;
+  bool stereo_ = false;
+  GLFWwindow* window_ = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> renderWindow_;
+  CineClock clock_;
+  CameraControl camera_;
+  ViewerPanel panel_;
+  double smoothedFrameSeconds_ = 0.0;
+  double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported
+};
+
+}  // namespace cardio

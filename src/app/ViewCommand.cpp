@@ -1,0 +1,135 @@
+// `cardio4d view [INPUT]`: the workstation window on a 4D series (the built-in phantom by
+// default), or a few phases rendered offscreen to PNG when there is no window to open.
+#include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "ArgParser.h"
+#include "Command.h"
+#include "ViewHeadless.h"
+#include "io/SeriesLoader.h"
+#include "render/CardiacScene.h"
+#ifdef CARDIO4D_HAVE_GUI
+#include "ViewerWindow.h"
+#endif
+
+namespace cardio {
+namespace {
+
+constexpr const char* usage =
+    "usage: cardio4d view [INPUT] [--stereo MODE] [--headless] [--out DIR] [--frames N]\n"
+    "                     [--size WxH]\n"
+    "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
+    "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
+    "  --headless   render phases offscreen to PNG instead of opening the window\n"
+    "  --out DIR    where headless PNGs go (default ./cardio4d-view)\n"
+    "  --frames N   headless: N phases evenly over R-R (default every phase)\n"
+    "  --size WxH   window or image size (default 1200x900 window, 512x512 images)\n"
+    "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
+    "keys: space pause/resume, left/right step a phase when paused, q/Esc quit\n";
+
+struct Size {
+  int width, height;
+};
+
+Size parseSize(const std::string& text) {
+  std::istringstream in(text);
+  Size s{0, 0};
+  char x = 0;
+  std::string rest;
+  if (!(in >> s.width >> x >> s.height) || x != 'x' || (in >> rest) || s.width < 16 ||
+      s.height < 16 || s.width > 8192 || s.height > 8192)
+    throw UsageError("option --size expects WxH between 16 and 8192, got '" + text + "'");
+  return s;
+}
+
+// Only quad-buffer (the window's own stereo visual) and off exist so far.
+bool wantsQuadBuffer(const std::string& mode) {
+  static const std::set<std::string> modes{"quad", "anaglyph", "side-by-side", "interlaced", "off"};
+  if (!modes.count(mode))
+    throw UsageError("unknown --stereo mode '" + mode +
+                     "' (known: quad, anaglyph, side-by-side, interlaced, off)");
+  if (mode != "quad" && mode != "off")
+    throw UsageError("stereo " + mode + " is not available yet (use quad or off)");
+  return mode == "quad";
+}
+
+int positiveInteger(const ArgParser& args, const std::string& name, int fallback) {
+  const int n = args.integer(name, fallback);
+  if (n < 1) throw UsageError("option --" + name + " expects a positive integer");
+  return n;
+}
+
+#ifdef CARDIO4D_HAVE_GUI
+// Runs the window; false when none could be opened (the reason is on stderr).
+bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& status) {
+  try {
+    ViewerWindow window(scene, options);
+    status = window.run();
+    return true;
+  } catch (const NoWindowError& e) {
+    std::cerr << "view: " << e.what() << ": rendering headless instead\n";
+    return false;
+  }
+}
+#endif
+
+int runView(const std::vector<std::string>& argv) {
+  ArgParser args(argv, {"stereo", "out", "frames", "size", "exit-after-frames"}, {"headless"});
+  if (args.helpRequested()) {
+    std::cout << usage;
+    return 0;
+  }
+  if (args.positionals().size() > 1)
+    throw UsageError("view takes one INPUT, got '" + args.positionals()[1] + "' as well");
+  const std::string input = args.positionals().empty() ? "phantom:" : args.positionals()[0];
+  const bool quadBuffer = wantsQuadBuffer(args.value("stereo", "off"));
+  const std::optional<Size> size =
+      args.has("size") ? std::optional<Size>(parseSize(*args.value("size"))) : std::nullopt;
+  HeadlessViewOptions headless;
+  headless.outDir = args.value("out", headless.outDir);
+  headless.frames = args.has("frames") ? positiveInteger(args, "frames", 1) : 0;
+  if (size) {
+    headless.width = size->width;
+    headless.height = size->height;
+  }
+  // Every option is checked before the (possibly long) load.
+#ifdef CARDIO4D_HAVE_GUI
+  ViewerWindowOptions window;
+  if (size) {
+    window.width = size->width;
+    window.height = size->height;
+  }
+  window.title = "cardio4d view - " + input;
+  window.quadBufferStereo = quadBuffer;
+  window.exitAfterFrames =
+      args.has("exit-after-frames") ? positiveInteger(args, "exit-after-frames", 1) : 0;
+#else
+  if (!args.has("headless")) std::cerr << "view: built without the window: rendering headless\n";
+#endif
+  if (!haveXDisplay())
+    throw std::runtime_error(
+        "no display: run under xvfb-run, e.g. xvfb-run -a cardio4d view --headless");
+
+  CardiacScene scene(loadSeries(input));
+  // The workstation opens on the heart alone (ribs, sternum and spine cropped away), shaded.
+  scene.setCropToHeart(true);
+  scene.setShading(true);
+#ifdef CARDIO4D_HAVE_GUI
+  int status = 0;
+  if (!args.has("headless") && runWindow(scene, window, status)) return status;
+#endif
+  if (quadBuffer) std::cerr << "view: quad-buffer stereo needs the window: rendering mono\n";
+  if (headless.frames > static_cast<int>(scene.phaseCount()))
+    std::cerr << "view: " << input << " has " << scene.phaseCount() << " phases: rendering "
+              << scene.phaseCount() << "\n";
+  for (const std::string& path : renderHeadless(scene, headless)) std::cout << path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+CARDIO4D_COMMAND("view", "the workstation: the beating heart, or --headless phase PNGs", runView);
+
+}  // namespace cardio

@@ -1,0 +1,141 @@
+// `cardio4d view` end to end through the binary: headless PNGs, the real window driven for a
+// few frames, and the errors. Rendering needs an X display (ctest runs under xvfb-run).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPhantom = "'phantom:size=64,phases=4'";
+
+struct ViewRun {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+ViewRun view(const std::string& args, const std::string& env = "") {
+  // ctest runs each test in its own process, several at once: one folder per process.
+  const fs::path dir =
+      fs::temp_directory_path() / ("cardio4d-view-run-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string command = env + " " + CARDIO4D_BINARY + " view " + args + " >" +
+                              (dir / "out").string() + " 2>" + (dir / "err").string();
+  const int raw = std::system(command.c_str());
+  ViewRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  fs::remove_all(dir);
+  return run;
+}
+
+bool haveDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+// Width and height from a PNG's IHDR chunk, or {0, 0} when the file is not a PNG.
+std::pair<int, int> pngSize(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 ||
+      bytes.compare(12, 4, "IHDR") != 0)
+    return {0, 0};
+  auto be32 = [&](std::size_t at) {
+    int v = 0;
+    for (int i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST(ViewCommand, HeadlessWritesOnePngPerPhaseWithTheHeartInIt) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  const fs::path out =
+      fs::temp_directory_path() / ("cardio4d-view-headless-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const ViewRun run =
+      view(kPhantom + " --headless --out " + out.string() + " --frames 3 --size 160x160");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::string previous;
+  for (const char* name : {"phase_00.png", "phase_01.png", "phase_02.png"}) {
+    const fs::path png = out / name;
+    EXPECT_NE(run.out.find(png.string()), std::string::npos) << run.out;
+    const std::string bytes = slurp(png);
+    EXPECT_EQ(pngSize(bytes), std::make_pair(160, 160)) << png;
+    // The background alone (a vertical gradient) compresses to about 0.5 KB; the heart's
+    // detail takes several times that.
+    EXPECT_GT(bytes.size(), 6000u) << png;
+    // The heart beats: no two phases give the same image.
+    EXPECT_NE(bytes, previous) << png;
+    previous = bytes;
+  }
+  EXPECT_FALSE(fs::exists(out / "phase_03.png"));
+  fs::remove_all(out);
+}
+
+TEST(ViewCommand, WindowRunsForSomeFramesAndExits) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  const ViewRun run = view(kPhantom + " --exit-after-frames 5 --size 320x240");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err.find("headless"), std::string::npos) << run.err;
+}
+
+TEST(ViewCommand, QuadBufferStereoFallsBackToMonoWithAMessage) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  const ViewRun run = view(kPhantom + " --stereo quad --exit-after-frames 2 --size 320x240");
+  EXPECT_EQ(run.status, 0) << run.err;
+  // Xvfb has no stereo visual; a display with one opens it silently.
+  if (!run.err.empty()) {
+    EXPECT_NE(run.err.find("quad-buffer stereo is not available"), std::string::npos) << run.err;
+  }
+}
+
+TEST(ViewCommand, BadInputExitsTwoNamingIt) {
+  const ViewRun run = view("/no/such/series.mhd --headless");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("/no/such/series.mhd"), std::string::npos) << run.err;
+  const ViewRun phantom = view("'phantom:phases=-3' --headless");
+  EXPECT_EQ(phantom.status, 2);
+  EXPECT_NE(phantom.err.find("phases"), std::string::npos) << phantom.err;
+}
+
+TEST(ViewCommand, StereoModesNotYetAvailableExitTwo) {
+  for (const char* mode : {"anaglyph", "side-by-side", "interlaced"}) {
+    const ViewRun run = view(std::string("--stereo ") + mode);
+    EXPECT_EQ(run.status, 2) << mode;
+    EXPECT_NE(run.err.find(std::string("stereo ") + mode + " is not available yet"),
+              std::string::npos)
+        << run.err;
+  }
+  const ViewRun unknown = view("--stereo holographic");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("unknown --stereo mode 'holographic'"), std::string::npos);
+}
+
+TEST(ViewCommand, BadOptionsExitTwo) {
+  EXPECT_EQ(view("--size 100 --headless").status, 2);
+  EXPECT_EQ(view("--frames 0 --headless").status, 2);
+  EXPECT_EQ(view("--exit-after-frames x").status, 2);
+  EXPECT_EQ(view("phantom: phantom: --headless").status, 2);
+}
+
+TEST(ViewCommand, WithoutAnyDisplayItSaysToUseXvfb) {
+  const ViewRun run = view("'phantom:size=32,phases=2'", "env -u DISPLAY");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(
+      run.err.find("no display: run under xvfb-run, e.g. xvfb-run -a cardio4d view --headless"),
+      std::string::npos)
+      << run.err;
+}
+
+}  // namespace
