@@ -15,7 +15,8 @@ namespace {
 const char* kUsage =
     "usage: cardio4d render INPUT --out FILE.png|.exr [--phase K] [--mapper M] [--step S]\n"
     "                [--size WxH] [--view azimuth,elevation,zoom[,parallel]] [--tf PRESET]\n"
-    "                [--blend composite|mip|minip] [--repeats N] [--json]\n";
+    "                [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
+    "                [--repeats N] [--json]\n";
 
 void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
@@ -35,7 +36,8 @@ void parseSize(const std::string& text, int& width, int& height) {
 
 int runRender(const std::vector<std::string>& args) {
   const ArgParser p(
-      args, {"out", "phase", "mapper", "step", "size", "view", "tf", "blend", "repeats"}, {"json"});
+      args, {"out", "phase", "mapper", "step", "size", "view", "tf", "blend", "repeats", "ert"},
+      {"json", "no-jitter"});
   if (p.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -56,6 +58,10 @@ int runRender(const std::vector<std::string>& args) {
   if (const auto view = p.value("view")) request.view = ViewSpec::parse(*view);
   request.blend = parseBlendMode(p.value("blend", "composite"));
   request.repeats = p.integer("repeats", 1);
+  request.earlyTermination = p.number("ert", request.earlyTermination);
+  if (!(request.earlyTermination > 0 && request.earlyTermination <= 1))
+    throw UsageError("--ert expects an opacity in (0, 1]");
+  request.jitter = !p.has("no-jitter");
   const TransferFunction tf = TransferFunction::preset(p.value("tf", "cardiac"));
 
   const PhaseSeries series = loadSeries(p.positionals()[0]);

@@ -1,5 +1,7 @@
 #include "core/RgbaImage.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +26,12 @@ void RgbaImage::fill(float r, float g, float b, float a) {
 
 void RgbaImage::enableDepth(float value) {
   if (depth_.empty()) depth_.assign(pixelCount(), value);
+}
+
+RgbaImage RgbaImage::quantized8() const {
+  RgbaImage out = *this;
+  for (float& v : out.rgba_) v = std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;
+  return out;
 }
 
 }  // namespace cardio

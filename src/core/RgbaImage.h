@@ -27,6 +27,8 @@ class RgbaImage {
   std::vector<float>& rgba() { return rgba_; }
   const std::vector<float>& rgba() const { return rgba_; }
   void fill(float r, float g, float b, float a);
+  // The image as an 8-bit display shows it: every channel rounded to k/255.
+  RgbaImage quantized8() const;
 
   bool hasDepth() const { return !depth_.empty(); }
   // Allocates the depth plane (filled with `value`) if absent.

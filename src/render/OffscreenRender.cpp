@@ -8,16 +8,22 @@
 #include <vtkCamera.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkFloatArray.h>
+#include <vtkFramebufferPass.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPixelBufferObject.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextureObject.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
 #include "io/VtkImageConversion.h"
 #include "render/VtkVolumeProperty.h"
+#include "render/vtkCardiacRaycastMapper.h"
 
 namespace cardio {
 
@@ -65,10 +71,35 @@ RenderResult renderReference(const Volume& volume, const TransferFunction& tf,
   return renderSoftware(volume, tf, request, RaycastSettings::reference());
 }
 
+// The colour of the last frame, read from the float render target (not the 8-bit window), so
+// error measurement sees every mapper's own precision.
+RgbaImage downloadColor(vtkRenderWindow* window, vtkFramebufferPass* target, int w, int h) {
+  window->MakeCurrent();
+  vtkPixelBufferObject* pbo = target->GetColorTexture()->Download();
+  const float* data = static_cast<const float*>(pbo->MapPackedBuffer());
+  RgbaImage image(w, h);
+  std::copy(data, data + 4 * image.pixelCount(), image.rgba().begin());
+  pbo->UnmapPackedBuffer();
+  pbo->Delete();
+  return image;
+}
+
+RgbaImage readWindow(vtkRenderWindow* window, int w, int h) {
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, w - 1, h - 1, 0, pixels);
+  RgbaImage image(w, h);
+  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * image.pixelCount(),
+            image.rgba().begin());
+  return image;
+}
+
 // Renders with a VTK volume mapper in an off-screen window; the first render (texture upload,
-// shader compilation) is not timed.
+// shader compilation) is not timed. Our mapper draws into an RGBA32F target, so its image keeps
+// float precision; VTK 9.1's vtkGPUVolumeRayCastMapper draws nothing inside a
+// vtkFramebufferPass, so VTK's mappers are read back from the 8-bit window.
 RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
-                           const RenderRequest& request, vtkVolumeMapper* mapper) {
+                           const RenderRequest& request, vtkVolumeMapper* mapper,
+                           bool floatTarget) {
   const auto image = toVtkImage(volume);
   mapper->SetInputData(image);
   switch (request.blend) {
@@ -89,6 +120,12 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
   renderer->SetBackground(request.background[0], request.background[1], request.background[2]);
   renderer->SetBackgroundAlpha(0.0);
   renderer->SetActiveCamera(makeCamera(volume.geometry(), request.view));
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkFramebufferPass> target;
+  target->SetDelegatePass(steps);
+  target->SetColorFormat(vtkTextureObject::Float32);
+  target->SetDepthFormat(vtkTextureObject::Float32);
+  if (floatTarget) renderer->SetPass(target);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetAlphaBitPlanes(1);
@@ -100,15 +137,25 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
     window->WaitForCompletion();
   };
   render();
+  if (auto* ours = vtkCardiacRaycastMapper::SafeDownCast(mapper))
+    if (!ours->GetLastError().empty())
+      throw std::runtime_error("hwrc cannot render on this GL: " + ours->GetLastError());
   RenderResult result;
   result.step = request.step;
   result.milliseconds = medianMilliseconds(request.repeats, render);
-  vtkNew<vtkFloatArray> pixels;
-  window->GetRGBAPixelData(0, 0, request.width - 1, request.height - 1, 0, pixels);
-  result.image = RgbaImage(request.width, request.height);
-  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * result.image.pixelCount(),
-            result.image.rgba().begin());
+  result.image = floatTarget ? downloadColor(window, target, request.width, request.height)
+                             : readWindow(window, request.width, request.height);
   return result;
+}
+
+RenderResult renderHwrc(const Volume& volume, const TransferFunction& tf,
+                        const RenderRequest& request) {
+  vtkNew<vtkCardiacRaycastMapper> mapper;
+  mapper->SetTransferFunction(tf);
+  mapper->SetSampleStep(request.step);
+  mapper->SetEarlyRayTermination(request.earlyTermination);
+  mapper->SetJitter(request.jitter);
+  return renderWithVtk(volume, tf, request, mapper, true);
 }
 
 double stepMm(const Volume& volume, const RenderRequest& request) {
@@ -123,7 +170,7 @@ RenderResult renderVtkGpu(const Volume& volume, const TransferFunction& tf,
   mapper->SetLockSampleDistanceToInputSpacing(0);
   mapper->SetSampleDistance(stepMm(volume, request));
   mapper->SetUseJittering(0);
-  return renderWithVtk(volume, tf, request, mapper);
+  return renderWithVtk(volume, tf, request, mapper, false);
 }
 
 RenderResult renderVtkCpu(const Volume& volume, const TransferFunction& tf,
@@ -134,7 +181,7 @@ RenderResult renderVtkCpu(const Volume& volume, const TransferFunction& tf,
   mapper->SetSampleDistance(stepMm(volume, request));
   mapper->SetInteractiveSampleDistance(stepMm(volume, request));
   mapper->SetImageSampleDistance(1.0);
-  return renderWithVtk(volume, tf, request, mapper);
+  return renderWithVtk(volume, tf, request, mapper, false);
 }
 
 void validate(const RenderRequest& r) {
@@ -150,10 +197,8 @@ void validate(const RenderRequest& r) {
 
 const std::map<std::string, MapperFunction>& mapperTable() {
   static const std::map<std::string, MapperFunction> table = {
-      {"softrc", renderSoftrc},
-      {"reference", renderReference},
-      {"vtk-gpu", renderVtkGpu},
-      {"vtk-cpu", renderVtkCpu},
+      {"hwrc", renderHwrc},      {"softrc", renderSoftrc},  {"reference", renderReference},
+      {"vtk-gpu", renderVtkGpu}, {"vtk-cpu", renderVtkCpu},
   };
   return table;
 }

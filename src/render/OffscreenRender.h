@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/RaycastDefaults.h"
 #include "core/RgbaImage.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
@@ -16,13 +17,13 @@
 namespace cardio {
 
 struct RenderRequest {
-  std::string mapper = "softrc";  // a key of mapperTable()
-  double step = 0.5;              // voxels of the smallest spacing
+  std::string mapper = "softrc";     // a key of mapperTable()
+  double step = kDefaultStepVoxels;  // voxels of the smallest spacing
   int width = 400, height = 400;
   ViewSpec view;
   BlendMode blend = BlendMode::Composite;
   Rgb background{0.0, 0.0, 0.0};
-  double earlyTermination = 0.99;
+  double earlyTermination = kDefaultEarlyTermination;
   bool jitter = true;
   int repeats = 1;  // timed renders; the reported time is their median
 };

@@ -70,7 +70,8 @@ BenchmarkRecord measure(const Volume& volume, const TransferFunction& tf,
     request.view = views[v];
     const RenderResult result = renderTimed(volume, tf, request);
     ms.push_back(result.milliseconds);
-    const ImageError e = ImageError::footprint(result.image, refs[v]);
+    // Every mapper is measured as an 8-bit display shows it (VTK's can only be read back so).
+    const ImageError e = ImageError::footprint(result.image.quantized8(), refs[v]);
     sumSq += e.rmse * e.rmse * e.pixels;
     pixels += e.pixels;
     maxErr = std::max(maxErr, e.maxAbs);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/RaycastDefaults.h"
 #include "core/EmptySpaceGrid.h"
 #include "core/PreIntegrationTable.h"
 #include "core/RayCamera.h"
@@ -24,9 +25,9 @@ BlendMode parseBlendMode(const std::string& name);
 std::string blendModeName(BlendMode mode);
 
 struct RaycastSettings {
-  double stepVoxels = 0.5;  // in voxels of the smallest spacing
+  double stepVoxels = kDefaultStepVoxels;  // in voxels of the smallest spacing
   Precision precision = Precision::Float;
-  double earlyTermination = 0.99;  // stop a ray once its opacity reaches this
+  double earlyTermination = kDefaultEarlyTermination;  // stop a ray once its opacity reaches this
   bool jitter = true;
   bool emptySpaceSkipping = true;
   BlendMode blend = BlendMode::Composite;

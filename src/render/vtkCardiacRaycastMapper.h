@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "core/RaycastDefaults.h"
 #include "core/TransferFunction.h"
 
 class vtkOpenGLRenderWindow;
@@ -83,8 +84,8 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
   vtkCardiacRaycastMapper();
   ~vtkCardiacRaycastMapper() override;
 
-  double SampleStep = 0.5;
-  double EarlyRayTermination = 0.99;
+  double SampleStep = cardio::kDefaultStepVoxels;
+  double EarlyRayTermination = cardio::kDefaultEarlyTermination;
   bool Jitter = true;
   bool EmptySpaceSkipping = true;
   bool Shading = false;
