@@ -8,7 +8,6 @@ function(cardio_test_suite name)
   endif()
   add_executable(test_${name} ${sources})
   target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)
-  add_dependencies(test_${name} cardio4d)
   target_include_directories(test_${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${name} PRIVATE
     CARDIO4D_SAMPLE_DIR="${CARDIO4D_SAMPLE_DIR}"
@@ -22,3 +21,6 @@ cardio_test_suite(ecg cardio_ecg)
 cardio_test_suite(io cardio_io)
 cardio_test_suite(render cardio_render)
 cardio_test_suite(app cardio_io)
+# The app suite and the render command tests run the cardio4d binary itself.
+add_dependencies(test_app cardio4d)
+add_dependencies(test_render cardio4d)

@@ -89,12 +89,16 @@ nlohmann::json summaryOf(const std::vector<BenchmarkRecord>& records, const std:
                                                      {"max_err", best->maxErr}}
                                     : nlohmann::json(nullptr);
     }
-  auto ratio = [&](const char* a, const char* b) {
-    const auto v = matchedErrorRatio(records, dataset, a, b, kMatchedRmse);
-    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  // Ratios at the matched-error bound, or at the tightest error both mappers reach.
+  auto ratio = [&](const char* key, const char* a, const char* b) {
+    const auto bound = commonRmseBound(records, dataset, a, b, kMatchedRmse);
+    const auto v = bound ? matchedErrorRatio(records, dataset, a, b, *bound) : std::nullopt;
+    s[std::string("ratio_") + key] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    s[std::string("matched_rmse_") + key] =
+        bound ? nlohmann::json(*bound) : nlohmann::json(nullptr);
   };
-  s["ratio_hwrc_vs_vtk_gpu"] = ratio("hwrc", "vtk-gpu");
-  s["ratio_softrc_vs_vtk_cpu"] = ratio("softrc", "vtk-cpu");
+  ratio("hwrc_vs_vtk_gpu", "hwrc", "vtk-gpu");
+  ratio("softrc_vs_vtk_cpu", "softrc", "vtk-cpu");
   return s;
 }
 
@@ -110,13 +114,15 @@ void printSummary(const nlohmann::json& s) {
                   best["max_err"].get<double>());
   }
   auto show = [&](const char* key, const char* label) {
-    if (s[key].is_null())
+    const std::string r = std::string("ratio_") + key, m = std::string("matched_rmse_") + key;
+    if (s[r].is_null())
       std::printf("  %s: n/a\n", label);
     else
-      std::printf("  %s: %.2fx\n", label, s[key].get<double>());
+      std::printf("  %s at RMSE <= %.2f/255: %.2fx\n", label, s[m].get<double>(),
+                  s[r].get<double>());
   };
-  show("ratio_hwrc_vs_vtk_gpu", "hwrc / vtk-gpu at matched error");
-  show("ratio_softrc_vs_vtk_cpu", "softrc / vtk-cpu at matched error");
+  show("hwrc_vs_vtk_gpu", "hwrc / vtk-gpu");
+  show("softrc_vs_vtk_cpu", "softrc / vtk-cpu");
 }
 
 void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<std::string>& sets,

@@ -1,5 +1,7 @@
 #include "core/BenchmarkRecord.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 namespace cardio {
@@ -34,6 +36,19 @@ std::optional<double> matchedErrorRatio(const std::vector<BenchmarkRecord>& reco
   const auto fb = fastestWithin(records, dataset, b, rmseLimit);
   if (!fa || !fb) return std::nullopt;
   return fa->fps() / fb->fps();
+}
+
+std::optional<double> commonRmseBound(const std::vector<BenchmarkRecord>& records,
+                                      const std::string& dataset, const std::string& a,
+                                      const std::string& b, double preferred) {
+  std::optional<double> bestA, bestB;
+  for (const auto& r : records) {
+    if (r.dataset != dataset || r.ms <= 0 || (r.mapper != a && r.mapper != b)) continue;
+    auto& best = r.mapper == a ? bestA : bestB;
+    if (!best || r.rmse < *best) best = r.rmse;
+  }
+  if (!bestA || !bestB) return std::nullopt;
+  return std::max({preferred, *bestA, *bestB});
 }
 
 }  // namespace cardio

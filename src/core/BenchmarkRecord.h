@@ -32,4 +32,11 @@ std::optional<double> matchedErrorRatio(const std::vector<BenchmarkRecord>& reco
                                         const std::string& dataset, const std::string& a,
                                         const std::string& b, double rmseLimit);
 
+// The tightest RMSE bound both mappers reach on `dataset`: `preferred` when both get within it,
+// else the larger of their best errors (a mapper that never converges to the reference, as
+// VTK's fixed-point raycaster on the phantom, is still compared at an error it does reach).
+std::optional<double> commonRmseBound(const std::vector<BenchmarkRecord>& records,
+                                      const std::string& dataset, const std::string& a,
+                                      const std::string& b, double preferred);
+
 }  // namespace cardio

@@ -42,3 +42,14 @@ TEST(BenchmarkRecord, JsonCarriesTheContractKeys) {
   EXPECT_DOUBLE_EQ(j["fps"].get<double>(), 25.0);
   EXPECT_EQ(j["size"], "800x800");
 }
+
+TEST(BenchmarkRecord, CommonBoundFallsBackToTheErrorBothReach) {
+  const std::vector<BenchmarkRecord> rs = {rec("softrc", 2, 50, 7.1), rec("softrc", 0.5, 200, 0.9),
+                                           rec("vtk-cpu", 1, 40, 9.0),
+                                           rec("vtk-cpu", 0.25, 100, 7.6)};
+  EXPECT_DOUBLE_EQ(*commonRmseBound(rs, "phantom", "softrc", "vtk-cpu", 1.0), 7.6);
+  // At 7.6 softrc's step 2 (50 ms) beats vtk-cpu's step 0.25 (100 ms): 2x at matched error.
+  EXPECT_DOUBLE_EQ(*matchedErrorRatio(rs, "phantom", "softrc", "vtk-cpu", 7.6), 2.0);
+  EXPECT_DOUBLE_EQ(*commonRmseBound(rs, "phantom", "softrc", "vtk-cpu", 8.0), 8.0);
+  EXPECT_FALSE(commonRmseBound(rs, "phantom", "softrc", "hwrc", 1.0));
+}
