@@ -1,5 +1,6 @@
 // cardio4d bench [--suite raycast|quick] [--json] [--plot FILE.png] [overrides]: speed against
 // error, side by side in one run, with the matched-error ratios of the raycast issue.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -21,11 +22,12 @@ const char* kUsage =
     "usage: cardio4d bench [--suite raycast|quick] [--json] [--plot FILE.png]\n"
     "                      [--size WxH] [--views N] [--repeats N] [--steps a,b,...]\n"
     "                      [--mappers a,b,...] [--presets a,b,...] [--datasets name=INPUT;...]\n"
-    "                      [--head PATH]\n"
+    "                      [--head PATH] [--from RUN.jsonl]\n"
     "Sweeps every mapper over the sampling step on the same data and camera orbit, measures\n"
     "each image against the converged reference and prints ms, fps, RMSE, max and PSNR\n"
     "(0..255 scale), then per data set each mapper's fastest setting with RMSE <= 1/255 and\n"
-    "the fps ratios hwrc/vtk-gpu and softrc/vtk-cpu at that matched error.\n";
+    "the fps ratios hwrc/vtk-gpu and softrc/vtk-cpu at that matched error. --from re-reads\n"
+    "the records of an earlier --json run (summary and plot without re-measuring).\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -157,44 +159,51 @@ void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<s
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head"},
+                        "datasets", "head", "from"},
                        {"json"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
   }
-  const std::string suite = args.value("suite", "raycast");
-  RaycastSuiteConfig config;
-  if (suite == "quick")
-    config = RaycastSuiteConfig::quick();
-  else if (suite == "raycast")
-    config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
-  else
-    throw UsageError("unknown suite '" + suite + "' (known: raycast, quick)");
-  applyOverrides(args, config);
   const bool json = args.has("json");
+  const auto emit = [&](const BenchmarkRecord& r) {
+    if (json)
+      std::cout << r.toJson() << std::endl;
+    else
+      printRow(r);
+  };
   if (!json)
     std::printf("%-20s %-8s %6s %9s %8s %7s %7s %6s\n", "dataset", "mapper", "step", "ms", "fps",
                 "rmse", "max", "psnr");
+  std::vector<BenchmarkRecord> records;
+  std::string suite = args.value("suite", "raycast");
+  if (auto from = args.value("from")) {
+    records = readBenchmarkRecords(*from);
+    if (!records.empty()) suite = records.front().suite;
+    for (const auto& r : records) emit(r);
+  } else {
+    RaycastSuiteConfig config;
+    if (suite == "quick")
+      config = RaycastSuiteConfig::quick();
+    else if (suite == "raycast")
+      config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
+    else
+      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick)");
+    applyOverrides(args, config);
+    records = runRaycastSuite(
+        config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  }
   std::vector<std::string> sets;
-  const auto records = runRaycastSuite(
-      config,
-      [&](const BenchmarkRecord& r) {
-        if (sets.empty() || sets.back() != r.dataset) sets.push_back(r.dataset);
-        if (json)
-          std::cout << r.toJson() << std::endl;
-        else
-          printRow(r);
-      },
-      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  for (const auto& r : records)
+    if (std::find(sets.begin(), sets.end(), r.dataset) == sets.end()) sets.push_back(r.dataset);
   for (const auto& d : sets) {
-    const auto s = summaryOf(records, d, config.suite);
+    const auto s = summaryOf(records, d, suite);
     if (json)
       std::cout << s.dump() << std::endl;
     else
       printSummary(s);
   }
-  if (auto plot = args.value("plot")) writePlots(records, sets, *plot, config.suite);
+  if (auto plot = args.value("plot")) writePlots(records, sets, *plot, suite);
   return 0;
 }
 

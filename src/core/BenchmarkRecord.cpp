@@ -1,6 +1,10 @@
 #include "core/BenchmarkRecord.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +20,38 @@ std::string BenchmarkRecord::toJson() const {
       {"psnr", psnr}};
   if (samplesPerSecond > 0) j["samples_per_s"] = samplesPerSecond;
   return j.dump();
+}
+
+std::vector<BenchmarkRecord> readBenchmarkRecords(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open");
+  std::vector<BenchmarkRecord> records;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    try {
+      const auto j = nlohmann::json::parse(line);
+      if (j.value("summary", false)) continue;
+      BenchmarkRecord r;
+      r.suite = j.at("suite");
+      r.dataset = j.at("dataset");
+      r.mapper = j.at("mapper");
+      r.preset = j.value("preset", "");
+      r.step = j.at("step");
+      if (std::sscanf(j.at("size").get<std::string>().c_str(), "%dx%d", &r.width, &r.height) != 2)
+        throw std::invalid_argument("bad size");
+      r.ms = j.at("ms");
+      r.rmse = j.at("rmse");
+      r.maxErr = j.at("max_err");
+      r.psnr = j.at("psnr").is_number() ? j.at("psnr").get<double>() : INFINITY;
+      r.samplesPerSecond = j.value("samples_per_s", 0.0);
+      records.push_back(r);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(path + ": line " + std::to_string(n) +
+                                  " is not a benchmark record (" + e.what() + ")");
+    }
+  }
+  return records;
 }
 
 std::optional<BenchmarkRecord> fastestWithin(const std::vector<BenchmarkRecord>& records,

@@ -22,6 +22,10 @@ struct BenchmarkRecord {
   std::string toJson() const;  // one line, keys per the contract
 };
 
+// The records among the JSON lines of an earlier `bench --json` run (summary lines skipped).
+// Throws std::invalid_argument naming the file and line when one is not a record.
+std::vector<BenchmarkRecord> readBenchmarkRecords(const std::string& path);
+
 // The fastest record of `mapper` on `dataset` whose RMSE <= rmseLimit, if any.
 std::optional<BenchmarkRecord> fastestWithin(const std::vector<BenchmarkRecord>& records,
                                              const std::string& dataset, const std::string& mapper,

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "core/BenchmarkRecord.h"
@@ -52,4 +56,32 @@ TEST(BenchmarkRecord, CommonBoundFallsBackToTheErrorBothReach) {
   EXPECT_DOUBLE_EQ(*matchedErrorRatio(rs, "phantom", "softrc", "vtk-cpu", 7.6), 2.0);
   EXPECT_DOUBLE_EQ(*commonRmseBound(rs, "phantom", "softrc", "vtk-cpu", 8.0), 8.0);
   EXPECT_FALSE(commonRmseBound(rs, "phantom", "softrc", "hwrc", 1.0));
+}
+
+TEST(BenchmarkRecord, RecordsReadBackFromAJsonRunSkippingSummaries) {
+  const auto path = std::filesystem::temp_directory_path() / "cardio4d_bench_records.jsonl";
+  BenchmarkRecord r = rec("hwrc", 0.5, 20, 0.4);
+  r.width = 800;
+  r.height = 600;
+  {
+    std::ofstream out(path);
+    out << r.toJson() << "\n{\"summary\":true,\"dataset\":\"phantom\"}\n";
+  }
+  const auto back = readBenchmarkRecords(path.string());
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].mapper, "hwrc");
+  EXPECT_EQ(back[0].height, 600);
+  EXPECT_DOUBLE_EQ(back[0].rmse, 0.4);
+  {
+    std::ofstream out(path);
+    out << "{\"mapper\": 3}\n";
+  }
+  try {
+    readBenchmarkRecords(path.string());
+    FAIL() << "a malformed line must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("line 1"), std::string::npos);
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(readBenchmarkRecords(path.string()), std::invalid_argument);
 }
