@@ -12,6 +12,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "support/TempDir.h"
 #include "io/SeriesFile.h"
 #include "io/SeriesLoader.h"
 #include "io/VolumeFile.h"
@@ -20,21 +21,6 @@ namespace cardio {
 namespace {
 
 namespace fs = std::filesystem;
-
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("cardio4d_series_io_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 VolumeGeometry obliqueGeometry() {
   VolumeGeometry g;

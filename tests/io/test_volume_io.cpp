@@ -14,27 +14,13 @@
 #include <tuple>
 #include <unistd.h>
 
+#include "support/TempDir.h"
 #include "io/VolumeFile.h"
 
 namespace cardio {
 namespace {
 
 namespace fs = std::filesystem;
-
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("cardio4d_volume_io_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 Mat3 rotation(double aboutZ, double aboutX) {
   const double cz = std::cos(aboutZ), sz = std::sin(aboutZ), cx = std::cos(aboutX),
