@@ -14,6 +14,28 @@ ViewerPanel::ViewerPanel() : presetNames_(TransferFunction::presetNames()) {
   preset_ = cardiac == presetNames_.end() ? 0 : static_cast<int>(cardiac - presetNames_.begin());
 }
 
+void ViewerPanel::drawRenderer(CardiacScene& scene) {
+  const SceneMapper shown = scene.mapper();
+  if (ImGui::BeginCombo("renderer", sceneMapperName(shown).c_str())) {
+    for (SceneMapper m : {SceneMapper::Hwrc, SceneMapper::VtkGpu, SceneMapper::Softrc}) {
+      const bool usable = m != SceneMapper::Hwrc || scene.hwrcProblem().empty();
+      const ImGuiSelectableFlags flags = usable ? 0 : ImGuiSelectableFlags_Disabled;
+      if (ImGui::Selectable(sceneMapperName(m).c_str(), m == shown, flags) && m != shown)
+        scene.setMapper(m);
+    }
+    ImGui::EndCombo();
+  }
+  if (!scene.hwrcProblem().empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "%s: using softrc",
+                       scene.hwrcProblem().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  // SOFTRC follows RENDERING.md alone: the Phong shading of the GPU renderers is not in it.
+  if (scene.mapper() == SceneMapper::Softrc)
+    ImGui::TextDisabled("softrc: CPU raycaster, unshaded; redraws when the view changes");
+}
+
 void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSecond,
                        CineClock::Clock::time_point now) {
   ImGui::SetNextWindowPos(ImVec2(12, 12), ImGuiCond_FirstUseEver);
@@ -50,6 +72,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
     }
     ImGui::EndCombo();
   }
+  drawRenderer(scene);
   bool crop = scene.cropToHeart();
   if (ImGui::Checkbox("crop to heart", &crop)) scene.setCropToHeart(crop);
   ImGui::SameLine();
@@ -58,7 +81,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
   ImGui::SameLine();
   if (ImGui::Button("reset view")) scene.resetCamera();
   ImGui::TextDisabled("drag: rotate  right/wheel: zoom  middle: pan");
-  ImGui::TextDisabled("space: pause  arrows: step  q/Esc: quit");
+  ImGui::TextDisabled("space: pause  arrows: step  m: renderer  q/Esc: quit");
   ImGui::End();
 }
 

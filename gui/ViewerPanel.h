@@ -1,6 +1,7 @@
 #pragma once
 // The workstation's Dear ImGui panel: phase (k / N, R-R %), cardiac time, smoothed frame rate,
-// an editable heart rate that sets the cine rate, play/pause and the transfer-function preset.
+// an editable heart rate that sets the cine rate, play/pause, the transfer-function preset and
+// the renderer (hwrc, vtk-gpu or softrc).
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ class ViewerPanel {
             CineClock::Clock::time_point now);
 
  private:
+  // The renderer combo (hwrc, vtk-gpu, softrc), why HWRC is not available, SOFTRC's notes.
+  void drawRenderer(CardiacScene& scene);
+
   std::vector<std::string> presetNames_;
   int preset_ = 0;
 };

@@ -98,11 +98,18 @@ void ViewerWindow::bridgeVtk() {
     renderWindow_->SetStereoTypeToCrystalEyes();
     renderWindow_->SetStereoRender(1);
   }
+  // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
+  renderWindow_->SetMultiSamples(0);
   renderWindow_->InitializeFromCurrentContext();
   renderWindow_->AddRenderer(scene_.renderer());
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   renderWindow_->SetSize(width, height);
+  reportFallback(scene_.fallBackIfUnsupported(renderWindow_));
+}
+
+void ViewerWindow::reportFallback(const std::string& message) {
+  if (!message.empty()) std::cerr << "view: " << message << "\n";
 }
 
 void ViewerWindow::initImGui() {
@@ -137,6 +144,9 @@ void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
       break;
     case GLFW_KEY_RIGHT:
       self.clock_.stepPhase(1);
+      break;
+    case GLFW_KEY_M:
+      if (action == GLFW_PRESS) self.scene_.cycleMapper();
       break;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q:
@@ -189,6 +199,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now) {
   const int* size = renderWindow_->GetSize();
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
   renderWindow_->Render();
+  reportFallback(scene_.fallBackOnFrameError());
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();

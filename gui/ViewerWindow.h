@@ -1,7 +1,8 @@
 #pragma once
 // The workstation window: GLFW owns the window and its OpenGL context, VTK draws the scene
 // into it through vtkGenericOpenGLRenderWindow, the ImGui panel is drawn on top, and the
-// phantom beats on a CineClock. Mouse and keys go to ImGui first, then to the camera.
+// phantom beats on a CineClock. Mouse and keys go to ImGui first, then to the camera; 'm'
+// cycles the scene's renderer (hwrc -> vtk-gpu -> softrc).
 #include <vtkSmartPointer.h>
 
 #include <stdexcept>
@@ -58,6 +59,8 @@ class ViewerWindow {
   void bridgeVtk();
   void initImGui();
   void drawFrame(CineClock::Clock::time_point now);
+  // Says on stderr why HWRC gave way to SOFTRC (the panel says it too); nothing for "".
+  static void reportFallback(const std::string& message);
 
   CardiacScene& scene_;
   int exitAfterFrames_;

@@ -19,15 +19,17 @@ namespace {
 
 constexpr const char* usage =
     "usage: cardio4d view [INPUT] [--stereo MODE] [--headless] [--out DIR] [--frames N]\n"
-    "                     [--size WxH]\n"
+    "                     [--size WxH] [--mapper NAME]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
     "  --headless   render phases offscreen to PNG instead of opening the window\n"
     "  --out DIR    where headless PNGs go (default ./cardio4d-view)\n"
     "  --frames N   headless: N phases evenly over R-R (default every phase)\n"
     "  --size WxH   window or image size (default 1200x900 window, 512x512 images)\n"
+    "  --mapper     hwrc|vtk-gpu|softrc: our GPU raycaster (default), VTK's, or the CPU one\n"
+    "               (softrc is used where the GL cannot run hwrc)\n"
     "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
-    "keys: space pause/resume, left/right step a phase when paused, q/Esc quit\n";
+    "keys: space pause/resume, left/right step a phase when paused, m next mapper, q/Esc quit\n";
 
 struct Size {
   int width, height;
@@ -55,6 +57,14 @@ bool wantsQuadBuffer(const std::string& mode) {
   return mode == "quad";
 }
 
+SceneMapper parseMapper(const std::string& name) {
+  try {
+    return parseSceneMapper(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("option --mapper: ") + e.what());
+  }
+}
+
 int positiveInteger(const ArgParser& args, const std::string& name, int fallback) {
   const int n = args.integer(name, fallback);
   if (n < 1) throw UsageError("option --" + name + " expects a positive integer");
@@ -76,7 +86,8 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 #endif
 
 int runView(const std::vector<std::string>& argv) {
-  ArgParser args(argv, {"stereo", "out", "frames", "size", "exit-after-frames"}, {"headless"});
+  ArgParser args(argv, {"stereo", "out", "frames", "size", "exit-after-frames", "mapper"},
+                 {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
     return 0;
@@ -85,6 +96,7 @@ int runView(const std::vector<std::string>& argv) {
     throw UsageError("view takes one INPUT, got '" + args.positionals()[1] + "' as well");
   const std::string input = args.positionals().empty() ? "phantom:" : args.positionals()[0];
   const bool quadBuffer = wantsQuadBuffer(args.value("stereo", "off"));
+  const SceneMapper mapper = parseMapper(args.value("mapper", "hwrc"));
   const std::optional<Size> size =
       args.has("size") ? std::optional<Size>(parseSize(*args.value("size"))) : std::nullopt;
   HeadlessViewOptions headless;
@@ -116,6 +128,7 @@ int runView(const std::vector<std::string>& argv) {
   // The workstation opens on the heart alone (ribs, sternum and spine cropped away), shaded.
   scene.setCropToHeart(true);
   scene.setShading(true);
+  scene.setMapper(mapper);
 #ifdef CARDIO4D_HAVE_GUI
   int status = 0;
   if (!args.has("headless") && runWindow(scene, window, status)) return status;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <stdexcept>
 
 #include "render/CardiacScene.h"
@@ -38,12 +39,21 @@ std::vector<std::string> renderHeadless(CardiacScene& scene, const HeadlessViewO
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
+  // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
+  window->SetMultiSamples(0);
   window->SetSize(options.width, options.height);
   window->AddRenderer(scene.renderer());
+  const std::string unsupported = scene.fallBackIfUnsupported(window);
+  if (!unsupported.empty()) std::cerr << "view: " << unsupported << "\n";
   std::vector<std::string> written;
   for (std::size_t k : headlessPhases(scene.phaseCount(), options.frames)) {
     scene.showPhase(k);
     window->Render();
+    const std::string failed = scene.fallBackOnFrameError();
+    if (!failed.empty()) {
+      std::cerr << "view: " << failed << "\n";
+      window->Render();
+    }
     auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
     grab->SetInput(window);
     grab->SetInputBufferTypeToRGB();

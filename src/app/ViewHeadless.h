@@ -21,8 +21,9 @@ bool haveXDisplay();
 // The phases `frames` evenly spaced phases of `phaseCount` land on, in order, distinct.
 std::vector<std::size_t> headlessPhases(std::size_t phaseCount, int frames);
 
-// Renders those phases of the scene to outDir/phase_KK.png (KK: the phase index) and returns
-// the paths written. Throws std::runtime_error naming the folder or file that cannot be
+// Renders those phases of the scene with its mapper to outDir/phase_KK.png (KK: the phase
+// index) and returns the paths written; where HWRC cannot run it falls back to SOFTRC, saying
+// so on stderr. Throws std::runtime_error naming the folder or file that cannot be
 // written.
 std::vector<std::string> renderHeadless(CardiacScene& scene, const HeadlessViewOptions& options);
 

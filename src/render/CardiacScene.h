@@ -1,24 +1,40 @@
 #pragma once
 // The VTK scene of a beating heart: every phase of a PhaseSeries converted once to a
-// vtkImageData, one vtkVolume whose mapper shows the current phase, and its renderer.
-// Showing phase k swaps the mapper's input (stock VTK then re-uploads the 3D texture: the
-// 4D cost of paper 3.6 that our own mapper removes later).
+// vtkImageData, one vtkVolume whose mapper shows the current phase, and its renderer. Three
+// renderers draw it, for comparison: HWRC (vtkCardiacRaycastMapper, the default), stock
+// vtkGPUVolumeRayCastMapper ("vtk-gpu") and SOFTRC, the CPU raycaster, whose image is shown as a
+// 2D actor over the background in the same renderer (the vtkVolume hidden meanwhile).
 #include <vtkSmartPointer.h>
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/PhaseSeries.h"
 #include "core/TransferFunction.h"
 
+class vtkActor2D;
+class vtkCallbackCommand;
+class vtkCardiacRaycastMapper;
 class vtkGPUVolumeRayCastMapper;
 class vtkImageData;
+class vtkObject;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
 
 namespace cardio {
+
+class SoftwareRaycaster;
+class Volume;
+
+enum class SceneMapper { Hwrc, VtkGpu, Softrc };
+
+// "hwrc" | "vtk-gpu" | "softrc"; throws std::invalid_argument naming the bad value.
+SceneMapper parseSceneMapper(const std::string& name);
+std::string sceneMapperName(SceneMapper mapper);
 
 class CardiacScene {
  public:
@@ -35,16 +51,38 @@ class CardiacScene {
   double phasePercent(std::size_t k) const { return phasePercent_.at(k); }
   double rrIntervalMs() const { return rrIntervalMs_; }
 
-  // Makes phase k the mapper's input; throws std::out_of_range past the last phase.
+  // Makes phase k the one shown; throws std::out_of_range past the last phase.
   void showPhase(std::size_t k);
   std::size_t shownPhase() const { return shown_; }
 
-  // The optics of makeVolumeProperty (RENDERING.md: emission-absorption, unshaded).
+  // Which renderer draws the volume (HWRC by default). Once HWRC has been found unusable
+  // (hwrcProblem() non-empty), asking for it gives SOFTRC.
+  void setMapper(SceneMapper mapper);
+  SceneMapper mapper() const { return mapper_; }
+  // The viewer's 'm' key: hwrc -> vtk-gpu -> softrc -> hwrc, past an unusable HWRC.
+  void cycleMapper();
+  // When HWRC cannot run in `window` (vtkCardiacRaycastMapper::IsSupported: GL 3.3 and its
+  // program), records why and, if HWRC is the mapper, switches to SOFTRC and returns the message
+  // to show; "" otherwise. Call once the window exists.
+  std::string fallBackIfUnsupported(vtkRenderWindow* window);
+  // After a frame: when HWRC drew nothing (its GetLastError), the same switch and message.
+  std::string fallBackOnFrameError();
+  // Why HWRC is not used ("" while it is usable).
+  const std::string& hwrcProblem() const { return hwrcProblem_; }
+  // Frames SOFTRC has raycast so far: it redraws only when the camera, phase, transfer function,
+  // crop, jitter or viewport changed.
+  int softrcRenderCount() const { return softrcRenders_; }
+
+  // The optics of RENDERING.md: to HWRC as such, to vtk-gpu through makeVolumeProperty.
   void setTransferFunction(const TransferFunction& transferFunction);
   // Gradient (Phong) shading on top, a display choice of the workstation: it shows the chamber
   // walls as surfaces but is outside the optics contract, so renderers are compared unshaded.
+  // HWRC and vtk-gpu shade; SOFTRC has no shading.
   void setShading(bool shading);
   bool shading() const { return shading_; }
+  // Jittered ray starts (RENDERING.md, on by default) in all three renderers.
+  void setJitter(bool jitter);
+  bool jitter() const { return jitter_; }
   // The default view: the heart from left anterior oblique 30, caudal 20 (CameraSetup),
   // filling most of the viewport.
   void resetCamera();
@@ -53,24 +91,45 @@ class CardiacScene {
   // contrast-filled blood pool over the beat (all but 6 % at each end along each axis), or
   // the whole volume when there is no contrast blood.
   const std::array<double, 6>& heartBounds() const { return heartBounds_; }
-  // Crops the volume to the heart's box (plus a margin), hiding ribs, sternum and spine.
+  // Crops the volume to the heart's box (plus a margin, on voxel planes), hiding ribs, sternum
+  // and spine.
   void setCropToHeart(bool crop);
   bool cropToHeart() const { return cropToHeart_; }
 
  private:
+  static void onRenderStart(vtkObject* caller, unsigned long event, void* scene, void* data);
   void locateHeart(const PhaseSeries& series);
+  void applyCropping();
+  void forgetSoftrc();
+  const SoftwareRaycaster& softrcOf(std::size_t k);
+  void updateSoftrc();
 
   std::vector<vtkSmartPointer<vtkImageData>> phases_;
   std::vector<double> phasePercent_;
   double rrIntervalMs_;
   std::size_t shown_ = 0;
   std::array<double, 6> heartBounds_{};
-  std::array<double, 6> heartCrop_{};  // volume coordinates (origin + spacing * index)
+  std::array<int, 6> heartCropIndex_{};  // voxel index box (ilo, ihi, jlo, jhi, klo, khi)
   bool cropToHeart_ = false;
   bool shading_ = false;
-  vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper_;
+  bool jitter_ = true;
+  SceneMapper mapper_ = SceneMapper::Hwrc;
+  std::string hwrcProblem_;
+  TransferFunction transferFunction_;
+  int transferRevision_ = 0;
+  vtkSmartPointer<vtkCardiacRaycastMapper> hwrc_;
+  vtkSmartPointer<vtkGPUVolumeRayCastMapper> vtkGpu_;
   vtkSmartPointer<vtkVolume> volume_;
   vtkSmartPointer<vtkRenderer> renderer_;
+  // SOFTRC: per phase the (cropped) volume and its raycaster, built on first use; the image
+  // shown and what it was raycast for.
+  std::vector<std::unique_ptr<Volume>> softVolumes_;
+  std::vector<std::unique_ptr<SoftwareRaycaster>> softRaycasters_;
+  vtkSmartPointer<vtkImageData> softImage_;
+  vtkSmartPointer<vtkActor2D> softActor_;
+  vtkSmartPointer<vtkCallbackCommand> renderStart_;
+  std::vector<double> softKey_;
+  int softrcRenders_ = 0;
 };
 
 }  // namespace cardio

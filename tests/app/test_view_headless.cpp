@@ -83,6 +83,64 @@ TEST(ViewCommand, HeadlessWritesOnePngPerPhaseWithTheHeartInIt) {
   fs::remove_all(out);
 }
 
+// SOFTRC, the CPU raycaster, draws the same heart (unshaded) through the same scene.
+TEST(ViewCommand, HeadlessSoftrcWritesPngsWithTheHeartInThem) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  const fs::path out =
+      fs::temp_directory_path() / ("cardio4d-view-softrc-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const ViewRun run = view(kPhantom + " --headless --mapper softrc --out " + out.string() +
+                           " --frames 2 --size 128x128");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err.find("using softrc"), std::string::npos) << run.err;
+  for (const char* name : {"phase_00.png", "phase_02.png"}) {
+    const std::string bytes = slurp(out / name);
+    EXPECT_EQ(pngSize(bytes), std::make_pair(128, 128)) << name;
+    // The background alone compresses to about 0.5 KB (see above).
+    EXPECT_GT(bytes.size(), 4000u) << name;
+  }
+  fs::remove_all(out);
+}
+
+// Mesa (Xvfb's GL) can be told to offer only GL 3.2 / GLSL 1.50, too old for HWRC: the view
+// says so and renders exactly what --mapper softrc renders.
+TEST(ViewCommand, WhereHwrcCannotRunItFallsBackToSoftrc) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  const fs::path out =
+      fs::temp_directory_path() / ("cardio4d-view-fallback-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string args = kPhantom + " --headless --frames 1 --size 96x96 --out ";
+  const ViewRun fallback = view(args + (out / "fallback").string(),
+                                "MESA_GL_VERSION_OVERRIDE=3.2 MESA_GLSL_VERSION_OVERRIDE=150");
+  ASSERT_EQ(fallback.status, 0) << fallback.err;
+  EXPECT_NE(fallback.err.find("view: hwrc needs OpenGL 3.3"), std::string::npos) << fallback.err;
+  EXPECT_NE(fallback.err.find("(this GL is 3.2): using softrc"), std::string::npos) << fallback.err;
+  const ViewRun softrc = view(args + (out / "softrc").string() + " --mapper softrc");
+  ASSERT_EQ(softrc.status, 0) << softrc.err;
+  const std::string png = slurp(out / "fallback" / "phase_00.png");
+  EXPECT_EQ(pngSize(png), std::make_pair(96, 96));
+  EXPECT_EQ(png, slurp(out / "softrc" / "phase_00.png"));
+  fs::remove_all(out);
+}
+
+TEST(ViewCommand, WindowRunsWithEveryMapper) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  for (const char* mapper : {"vtk-gpu", "softrc"}) {
+    const ViewRun run =
+        view(kPhantom + " --mapper " + mapper + " --exit-after-frames 3 --size 160x120");
+    EXPECT_EQ(run.status, 0) << mapper << ": " << run.err;
+    EXPECT_EQ(run.err.find("headless"), std::string::npos) << run.err;
+  }
+}
+
+TEST(ViewCommand, UnknownMapperExitsTwoNamingIt) {
+  const ViewRun run = view("--mapper nonsense --headless");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("unknown mapper 'nonsense' (known: hwrc, vtk-gpu, softrc)"),
+            std::string::npos)
+      << run.err;
+}
+
 TEST(ViewCommand, WindowRunsForSomeFramesAndExits) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   const ViewRun run = view(kPhantom + " --exit-after-frames 5 --size 320x240");

@@ -8,9 +8,12 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 #include <vtkCamera.h>
+#include <vtkAbstractVolumeMapper.h>
+#include <vtkVolume.h>
 #include <vtkPointData.h>
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 #include "core/PhaseSeries.h"
@@ -44,6 +47,8 @@ PhaseSeries ballSeries() {
 std::vector<unsigned char> renderRed(CardiacScene& scene, int size) {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
+  // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
+  window->SetMultiSamples(0);
   window->SetSize(size, size);
   window->AddRenderer(scene.renderer());
   window->Render();
@@ -58,6 +63,33 @@ std::vector<unsigned char> renderRed(CardiacScene& scene, int size) {
   for (std::size_t i = 0; i < red.size(); ++i) red[i] = rgb->GetValue(3 * i);
   window->RemoveRenderer(scene.renderer());
   return red;
+}
+
+// RGB bytes (row 0 at the bottom) of an offscreen render of the scene, `size` x `size`.
+std::vector<unsigned char> renderRgb(CardiacScene& scene, int size) {
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
+  window->SetMultiSamples(0);
+  window->SetSize(size, size);
+  window->AddRenderer(scene.renderer());
+  window->Render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkUnsignedCharArray* rgb =
+      vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  std::vector<unsigned char> bytes(rgb->GetPointer(0), rgb->GetPointer(0) + 3 * size * size);
+  window->RemoveRenderer(scene.renderer());
+  return bytes;
+}
+
+double rmse255(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+  return std::sqrt(sum / a.size());
 }
 
 int litPixels(const std::vector<unsigned char>& red) {
@@ -143,6 +175,115 @@ TEST(CardiacScene, WithoutContrastBloodFramesTheWholeVolume) {
   CardiacScene scene(series);
   const std::array<double, 6> whole{0, 15, 0, 15, 0, 15};
   EXPECT_EQ(scene.heartBounds(), whole);
+}
+
+// HWRC and SOFTRC implement the same optics (RENDERING.md) and must agree to 8-bit rounding,
+// SOFTRC's image blended over the same gradient background; stock VTK differs more (its own
+// sampling, opacity correction and no pre-integration).
+TEST(CardiacScene, HwrcVtkGpuAndSoftrcShowTheSameImage) {
+  CardiacScene scene(ballAndBone());
+  scene.setJitter(false);
+  ASSERT_FALSE(scene.shading());
+  const int n = 96;
+  EXPECT_EQ(scene.mapper(), SceneMapper::Hwrc);
+  const auto hwrc = renderRgb(scene, n);
+  scene.setMapper(SceneMapper::VtkGpu);
+  const auto vtkGpu = renderRgb(scene, n);
+  scene.setMapper(SceneMapper::Softrc);
+  const auto softrc = renderRgb(scene, n);
+  EXPECT_EQ(scene.softrcRenderCount(), 1);
+  // Not two empty backgrounds: the ball lights a good part of every image.
+  std::vector<unsigned char> red(n * n);
+  for (const auto* image : {&hwrc, &vtkGpu, &softrc}) {
+    for (int i = 0; i < n * n; ++i) red[i] = (*image)[3 * i];
+    EXPECT_GT(litPixels(red), n * n / 20);
+  }
+  const double hwSoft = rmse255(hwrc, softrc), hwVtk = rmse255(hwrc, vtkGpu);
+  EXPECT_LT(hwSoft, 2.0);
+  EXPECT_LT(hwVtk, 12.0);
+  std::cout << "[ scene ] RMSE hwrc-softrc " << hwSoft << "/255, hwrc-vtk-gpu " << hwVtk
+            << "/255\n";
+}
+
+// The viewer opens on the heart alone: SOFTRC crops a copy of each phase to the same voxel box.
+TEST(CardiacScene, HwrcAndSoftrcCropAlike) {
+  CardiacScene scene(ballAndBone());
+  scene.setJitter(false);
+  scene.setCropToHeart(true);
+  scene.renderer()->GetActiveCamera()->Zoom(0.5);
+  const int n = 96;
+  const auto hwrc = renderRgb(scene, n);
+  scene.setMapper(SceneMapper::Softrc);
+  const auto softrc = renderRgb(scene, n);
+  std::vector<unsigned char> red(n * n);
+  for (int i = 0; i < n * n; ++i) red[i] = softrc[3 * i];
+  EXPECT_GT(litPixels(red), 20);
+  EXPECT_LT(rmse255(hwrc, softrc), 2.0);
+  std::cout << "[ scene ] cropped: RMSE hwrc-softrc " << rmse255(hwrc, softrc) << "/255\n";
+}
+
+TEST(CardiacScene, SwitchingMapperKeepsThePhase) {
+  CardiacScene scene(ballSeries());
+  const int n = 96;
+  scene.showPhase(1);
+  const int systole = litPixels(renderRed(scene, n));
+  for (SceneMapper m : {SceneMapper::VtkGpu, SceneMapper::Softrc, SceneMapper::Hwrc}) {
+    scene.setMapper(m);
+    EXPECT_EQ(scene.mapper(), m);
+    EXPECT_EQ(scene.shownPhase(), 1u);
+    // The small ball, as HWRC drew it (the large one lights over twice as many pixels).
+    EXPECT_NEAR(litPixels(renderRed(scene, n)), systole, 0.1 * systole) << sceneMapperName(m);
+  }
+}
+
+TEST(CardiacScene, SoftrcRaycastsOnlyWhenTheViewChanges) {
+  CardiacScene scene(ballSeries());
+  scene.setMapper(SceneMapper::Softrc);
+  const int n = 96;
+  const auto first = renderRed(scene, n);
+  EXPECT_EQ(renderRed(scene, n), first);
+  EXPECT_EQ(scene.softrcRenderCount(), 1);
+  scene.renderer()->GetActiveCamera()->Azimuth(10.0);
+  renderRed(scene, n);
+  EXPECT_EQ(scene.softrcRenderCount(), 2);
+  scene.showPhase(1);
+  EXPECT_NE(renderRed(scene, n), first);
+  EXPECT_EQ(scene.softrcRenderCount(), 3);
+  scene.setTransferFunction(TransferFunction::preset("cardiac"));
+  renderRed(scene, 64);
+  EXPECT_EQ(scene.softrcRenderCount(), 4);
+}
+
+TEST(CardiacScene, HwrcRunsOnThisGlSoNoFallback) {
+  CardiacScene scene(ballSeries());
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
+  window->SetMultiSamples(0);
+  window->SetSize(64, 64);
+  window->AddRenderer(scene.renderer());
+  EXPECT_EQ(scene.fallBackIfUnsupported(window), "");
+  window->Render();
+  EXPECT_EQ(scene.fallBackOnFrameError(), "");
+  EXPECT_EQ(scene.mapper(), SceneMapper::Hwrc);
+  EXPECT_EQ(scene.hwrcProblem(), "");
+  window->RemoveRenderer(scene.renderer());
+}
+
+TEST(CardiacScene, MapperNamesAndCycle) {
+  for (SceneMapper m : {SceneMapper::Hwrc, SceneMapper::VtkGpu, SceneMapper::Softrc})
+    EXPECT_EQ(parseSceneMapper(sceneMapperName(m)), m);
+  CardiacScene scene(ballSeries());
+  for (SceneMapper m : {SceneMapper::VtkGpu, SceneMapper::Softrc, SceneMapper::Hwrc}) {
+    scene.cycleMapper();
+    EXPECT_EQ(scene.mapper(), m);
+  }
+  try {
+    parseSceneMapper("nonsense");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'nonsense'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CardiacScene, RejectsEmptySeriesAndBadPhase) {
