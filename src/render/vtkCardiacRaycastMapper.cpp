@@ -135,6 +135,15 @@ void vtkCardiacRaycastMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
   vtkImageData* image = this->ValidatedInput();
   if (!image) return;
   window->MakeCurrent();
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (samples > 0) {
+    // The opaque depth cannot be copied out of a multisampled framebuffer (VTK's default window):
+    // say so instead of drawing a frame without the volume.
+    this->Fail("HWRC needs a single-sampled framebuffer, this one has " + std::to_string(samples) +
+               " samples: call SetMultiSamples(0) on the window");
+    return;
+  }
   if (!this->PrepareResources(window, image)) return;
   this->Draw(renderer, volume, image);
   this->LastError.clear();

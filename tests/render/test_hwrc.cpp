@@ -253,6 +253,20 @@ TEST(Hwrc, EightBitWindowMatchesRoundedSoftrc) {
   expectAgreement(scene, v, cardiacTf());
 }
 
+// VTK windows are multisampled by default: HWRC cannot take the opaque depth from one, and must
+// say so rather than silently draw nothing.
+TEST(Hwrc, MultisampledWindowIsReportedNotSilentlyBlank) {
+  const Volume v = phantom({48, 44, 40});
+  HwrcScene scene(v, 64, 64, false);
+  scene.window()->SetMultiSamples(4);
+  scene.render();
+  EXPECT_NE(scene.mapper()->GetLastError().find("SetMultiSamples(0)"), std::string::npos)
+      << scene.mapper()->GetLastError();
+  scene.window()->SetMultiSamples(0);
+  scene.render();
+  EXPECT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
+}
+
 TEST(Hwrc, ParallelProjectionMatchesSoftrc) {
   const Volume v = phantom({40, 40, 36});
   HwrcScene scene(v, 112, 96);
