@@ -8,7 +8,9 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include <chrono>
 #include <iostream>
+#include <thread>
 
 #include "render/CardiacScene.h"
 
@@ -62,7 +64,13 @@ ViewerWindow::~ViewerWindow() {
 
 void ViewerWindow::openWindow(const ViewerWindowOptions& options) {
   glfwSetErrorCallback(recordGlfwError);
-  if (!glfwInit()) throw NoWindowError("no display (GLFW: " + lastGlfwError + ")");
+  // X connections are sometimes refused for a moment (see render/SharedXDisplay.h): retry.
+  bool initialised = false;
+  for (int attempt = 0; attempt < 50 && !initialised; ++attempt) {
+    initialised = glfwInit();
+    if (!initialised) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!initialised) throw NoWindowError("no display (GLFW: " + lastGlfwError + ")");
   if (options.quadBufferStereo) {
     window_ = createWindow(options, true);
     if (!window_)

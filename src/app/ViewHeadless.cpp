@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "render/CardiacScene.h"
+#include "render/SharedXDisplay.h"
 
 namespace cardio {
 
@@ -38,6 +39,8 @@ std::vector<std::string> renderHeadless(CardiacScene& scene, const HeadlessViewO
                              error.message());
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
+
+  attachSharedXDisplay(window);
   window->SetOffScreenRendering(1);
   // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
   window->SetMultiSamples(0);

@@ -1,5 +1,7 @@
 #include "render/BenchmarkPlot.h"
 
+#include "render/SharedXDisplay.h"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -55,6 +57,7 @@ void writeBenchmarkPlot(const std::vector<PlotSeries>& series, const PlotSpec& s
   if (!std::ofstream(pngPath)) throw std::runtime_error(pngPath + ": cannot write the plot");
   vtkNew<vtkContextView> view;
   view->GetRenderer()->SetBackground(1, 1, 1);
+  attachSharedXDisplay(view->GetRenderWindow());
   view->GetRenderWindow()->SetOffScreenRendering(1);
   view->GetRenderWindow()->SetSize(spec.width, spec.height);
   vtkNew<vtkChartXY> chart;

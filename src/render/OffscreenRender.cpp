@@ -24,6 +24,7 @@
 #include "io/VtkImageConversion.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "render/SharedXDisplay.h"
 
 namespace cardio {
 
@@ -127,6 +128,7 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
   target->SetDepthFormat(vtkTextureObject::Float32);
   if (floatTarget) renderer->SetPass(target);
   vtkNew<vtkRenderWindow> window;
+  attachSharedXDisplay(window);
   window->SetOffScreenRendering(1);
   window->SetAlphaBitPlanes(1);
   window->SetMultiSamples(0);

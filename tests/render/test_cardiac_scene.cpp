@@ -18,6 +18,7 @@
 
 #include "core/PhaseSeries.h"
 #include "render/CardiacScene.h"
+#include "render/SharedXDisplay.h"
 
 namespace cardio {
 namespace {
@@ -46,6 +47,7 @@ PhaseSeries ballSeries() {
 // Red channel of an offscreen render of the scene's current phase, `size` x `size`.
 std::vector<unsigned char> renderRed(CardiacScene& scene, int size) {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  attachSharedXDisplay(window);
   window->SetOffScreenRendering(1);
   // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
   window->SetMultiSamples(0);
@@ -68,6 +70,7 @@ std::vector<unsigned char> renderRed(CardiacScene& scene, int size) {
 // RGB bytes (row 0 at the bottom) of an offscreen render of the scene, `size` x `size`.
 std::vector<unsigned char> renderRgb(CardiacScene& scene, int size) {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  attachSharedXDisplay(window);
   window->SetOffScreenRendering(1);
   // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
   window->SetMultiSamples(0);
@@ -257,6 +260,7 @@ TEST(CardiacScene, SoftrcRaycastsOnlyWhenTheViewChanges) {
 TEST(CardiacScene, HwrcRunsOnThisGlSoNoFallback) {
   CardiacScene scene(ballSeries());
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  attachSharedXDisplay(window);
   window->SetOffScreenRendering(1);
   // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
   window->SetMultiSamples(0);

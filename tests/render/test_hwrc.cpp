@@ -37,6 +37,7 @@
 #include "render/SoftwareRaycaster.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "render/SharedXDisplay.h"
 
 namespace cardio {
 namespace {
@@ -142,6 +143,7 @@ class HwrcScene {
     prop_->SetMapper(mapper_);
     renderer_->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
     renderer_->AddVolume(prop_);
+    attachSharedXDisplay(window_);
     window_->SetOffScreenRendering(1);
     window_->SetMultiSamples(0);
     window_->SetAlphaBitPlanes(1);
@@ -236,6 +238,7 @@ void expectAgreement(HwrcScene& scene, const Volume& volume, const TransferFunct
 
 TEST(Hwrc, IsSupportedOnThisGl) {
   vtkNew<vtkRenderWindow> window;
+  attachSharedXDisplay(window);
   window->SetOffScreenRendering(1);
   EXPECT_TRUE(vtkCardiacRaycastMapper::IsSupported(window));
 }
