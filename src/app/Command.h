@@ -25,6 +25,6 @@ struct CommandRegistrar {
 
 #define CARDIO4D_CONCAT_(a, b) a##b
 #define CARDIO4D_CONCAT(a, b) CARDIO4D_CONCAT_(a, b)
-#define CARDIO4D_COMMAND(name, summary, fn)                                   \
-  static const ::cardio::CommandRegistrar CARDIO4D_CONCAT(commandRegistrar_, \
-                                                          __LINE__)(name, {summary, fn})
+#define CARDIO4D_COMMAND(name, summary, fn)                                             \
+  static const ::cardio::CommandRegistrar CARDIO4D_CONCAT(commandRegistrar_, __LINE__)( \
+      name, {summary, fn})

@@ -44,29 +44,6 @@ PhaseSeries ballSeries() {
   return series;
 }
 
-// Red channel of an offscreen render of the scene's current phase, `size` x `size`.
-std::vector<unsigned char> renderRed(CardiacScene& scene, int size) {
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  attachSharedXDisplay(window);
-  window->SetOffScreenRendering(1);
-  // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
-  window->SetMultiSamples(0);
-  window->SetSize(size, size);
-  window->AddRenderer(scene.renderer());
-  window->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkUnsignedCharArray* rgb =
-      vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  std::vector<unsigned char> red(static_cast<std::size_t>(size) * size);
-  for (std::size_t i = 0; i < red.size(); ++i) red[i] = rgb->GetValue(3 * i);
-  window->RemoveRenderer(scene.renderer());
-  return red;
-}
-
 // RGB bytes (row 0 at the bottom) of an offscreen render of the scene, `size` x `size`.
 std::vector<unsigned char> renderRgb(CardiacScene& scene, int size) {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
@@ -87,6 +64,14 @@ std::vector<unsigned char> renderRgb(CardiacScene& scene, int size) {
   std::vector<unsigned char> bytes(rgb->GetPointer(0), rgb->GetPointer(0) + 3 * size * size);
   window->RemoveRenderer(scene.renderer());
   return bytes;
+}
+
+// Red channel of an offscreen render of the scene's current phase, `size` x `size`.
+std::vector<unsigned char> renderRed(CardiacScene& scene, int size) {
+  const std::vector<unsigned char> rgb = renderRgb(scene, size);
+  std::vector<unsigned char> red(rgb.size() / 3);
+  for (std::size_t i = 0; i < red.size(); ++i) red[i] = rgb[3 * i];
+  return red;
 }
 
 double rmse255(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
