@@ -2,7 +2,7 @@
 // pre-integrated segments, or the maximum / minimum HU for MIP / MinIP. Premultiplied output:
 // the framebuffer blend (ONE, ONE_MINUS_SRC_ALPHA) adds (1 - A) * background.
 // The mapper compiles one variant per BLEND_MODE (0 composite, 1 maximum, 2 minimum: the order
-// of vtkVolumeMapper's enum), SKIP_EMPTY and SHADING, defined after the #version line: a branch
+// of vtkVolumeMapper's enum), SKIP_EMPTY, SHADING and TWO_PHASES (sampling.glsl), defined after the #version line: a branch
 // on a uniform is not free everywhere (llvmpipe runs both sides of it, masked).
 #include "common.glsl"
 #include "ray_setup.glsl"

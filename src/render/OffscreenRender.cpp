@@ -24,6 +24,7 @@
 #include "io/VtkImageConversion.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "render/vtkTextureSlicerMapper.h"
 #include "render/SharedXDisplay.h"
 
 namespace cardio {
@@ -199,8 +200,21 @@ void validate(const RenderRequest& r) {
 
 const std::map<std::string, MapperFunction>& mapperTable() {
   static const std::map<std::string, MapperFunction> table = {
-      {"hwrc", renderHwrc},      {"softrc", renderSoftrc},  {"reference", renderReference},
-      {"vtk-gpu", renderVtkGpu}, {"vtk-cpu", renderVtkCpu},
+      {"hwrc", renderHwrc},
+      {"softrc", renderSoftrc},
+      {"reference", renderReference},
+      {"vtk-gpu", renderVtkGpu},
+      {"vtk-cpu", renderVtkCpu},
+      {"3dtm",
+       [](const Volume& v, const TransferFunction& tf, const RenderRequest& r) {
+         vtkNew<vtkTextureSlicerMapper> m;
+         m->SetTransferFunction(tf);
+         m->SetSliceStep(r.step);
+         RenderResult out = renderWithVtk(v, tf, r, m, true);
+         if (!m->GetLastError().empty())
+           throw std::runtime_error("3dtm cannot render on this GL: " + m->GetLastError());
+         return out;
+       }},
   };
   return table;
 }

@@ -93,4 +93,9 @@ void RaycastUniforms::setTextureUnits(int volume, int preIntegrated, int classif
   program_->SetUniformi("emptyBlocks", blocks);
 }
 
+void RaycastUniforms::setPhaseBlend(int nextVolume, double weight) {
+  program_->SetUniformi("volumeHuNext", nextVolume);
+  program_->SetUniformf("phaseWeight", static_cast<float>(weight));
+}
+
 }  // namespace cardio

@@ -33,6 +33,9 @@ class RaycastUniforms {
   void setSampling(const RaycastSampling& sampling);
   // Texture units of the samplers.
   void setTextureUnits(int volume, int preIntegrated, int classification, int depth, int blocks);
+  // The TWO_PHASES variant's second phase: its texture unit and the weight w of
+  // hu = mix(hu_k, hu_k+1, w) (paper 3.7).
+  void setPhaseBlend(int nextVolume, double weight);
 
  private:
   void setMatrix(const char* name, const std::array<double, 16>& rowMajor);

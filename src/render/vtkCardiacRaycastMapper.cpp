@@ -15,6 +15,8 @@
 
 #include <stdexcept>
 
+#include "core/PhaseSeries.h"
+#include "render/PhaseTextureSet.h"
 #include "render/RaycastDepthTexture.h"
 #include "render/RaycastEmptySpace.h"
 #include "render/RaycastGeometry.h"
@@ -48,8 +50,90 @@ void vtkCardiacRaycastMapper::SetFragmentShader(const std::string& name) {
   this->Modified();
 }
 
+void vtkCardiacRaycastMapper::SetPhaseSeries(const cardio::PhaseSeries& series) {
+  this->SetPhaseSeries(std::make_shared<const cardio::PhaseSeries>(series));
+}
+
+void vtkCardiacRaycastMapper::SetPhaseSeries(std::shared_ptr<const cardio::PhaseSeries> series) {
+  this->RemovePhaseSeries();
+  this->PhaseTextures = std::make_unique<cardio::PhaseTextureSet>(std::move(series));
+  this->PhaseTextures->setMemoryBudget(this->PhaseMemoryBudget);
+  this->FirstPhase = this->SecondPhase = 0;
+  this->Weight = 0.0;
+  this->SetInputData(this->PhaseTextures->geometryImage());
+}
+
+void vtkCardiacRaycastMapper::RemovePhaseSeries() {
+  if (!this->PhaseTextures) return;
+  // Free the textures in their own context (none yet when the series was never drawn).
+  if (vtkOpenGLRenderWindow* context = this->PhaseTextures->context()) {
+    context->MakeCurrent();
+    this->PhaseTextures->release(context);
+  }
+  if (this->GetDataSetInput() == this->PhaseTextures->geometryImage())
+    this->SetInputConnection(nullptr);
+  this->PhaseTextures.reset();
+  this->Modified();
+}
+
+void vtkCardiacRaycastMapper::SetCardiacTime(double fraction) {
+  if (!this->PhaseTextures)
+    throw std::logic_error("HWRC: SetCardiacTime needs a phase series (SetPhaseSeries)");
+  const auto bracket = this->PhaseTextures->series().bracket(fraction);
+  this->FirstPhase = bracket.first;
+  this->SecondPhase = bracket.second;
+  this->Weight = bracket.weight;
+  this->Modified();
+}
+
+void vtkCardiacRaycastMapper::SetPhase(int k) {
+  const std::size_t count = this->PhaseTextures ? this->PhaseTextures->size() : 0;
+  if (k < 0 || static_cast<std::size_t>(k) >= count)
+    throw std::out_of_range("HWRC: phase " + std::to_string(k) +
+                            " does not exist, the series has " + std::to_string(count) + " phases");
+  this->FirstPhase = this->SecondPhase = static_cast<std::size_t>(k);
+  this->Weight = 0.0;
+  this->Modified();
+}
+
+double vtkCardiacRaycastMapper::GetPhaseWeight() const {
+  return this->BlendsTwoPhases() ? this->Weight : 0.0;
+}
+
+bool vtkCardiacRaycastMapper::BlendsTwoPhases() const {
+  return this->PhaseTextures && this->TemporalInterpolation && this->Weight > 0.0 &&
+         this->FirstPhase != this->SecondPhase;
+}
+
+void vtkCardiacRaycastMapper::SetPhaseMemoryBudget(std::size_t bytes) {
+  this->PhaseMemoryBudget = bytes;
+  if (this->PhaseTextures) this->PhaseTextures->setMemoryBudget(bytes);
+  this->Modified();
+}
+
+std::string vtkCardiacRaycastMapper::GetPhaseResidency() const {
+  if (!this->PhaseTextures) return "no phase series";
+  const cardio::PhaseTextureSet& set = *this->PhaseTextures;
+  const std::string n = std::to_string(set.size());
+  const std::string budget = " (budget: " + set.budgetSource() + ")";
+  if (!set.context()) return "not drawn yet: " + n + " phases";
+  if (set.residency() == cardio::PhaseTextureSet::Residency::AllPhases)
+    return "all " + n + " phases resident" + budget;
+  return "streaming ring of " + std::to_string(set.capacity()) + " of " + n + " phases" + budget;
+}
+
+std::size_t vtkCardiacRaycastMapper::GetPhaseTextureBytes() const {
+  return this->PhaseTextures ? this->PhaseTextures->gpuBytes() : 0;
+}
+
 int vtkCardiacRaycastMapper::GetVolumeUploadCount() const {
-  return this->VolumeTexture->uploadCount();
+  return this->VolumeTexture->uploadCount() +
+         (this->PhaseTextures ? this->PhaseTextures->uploadCount() : 0);
+}
+
+vtkTextureObject* vtkCardiacRaycastMapper::VolumeTextureShown() const {
+  return this->PhaseTextures ? this->PhaseTextures->texture(this->FirstPhase)
+                             : this->VolumeTexture->texture();
 }
 
 int vtkCardiacRaycastMapper::GetTableBuildCount() const { return this->Tables->buildCount(); }
@@ -60,18 +144,19 @@ bool vtkCardiacRaycastMapper::IsSupported(vtkRenderWindow* window) {
   gl->Initialize();
   gl->MakeCurrent();
   cardio::RaycastProgram program;
-  const bool ok = program.prepare(gl, VariantDefines(COMPOSITE_BLEND, true, false)).empty();
+  const bool ok = program.prepare(gl, VariantDefines(COMPOSITE_BLEND, true, false, false)).empty();
   program.release(gl);
   return ok;
 }
 
-std::string vtkCardiacRaycastMapper::VariantDefines(int blendMode, bool skipEmpty, bool shading) {
+std::string vtkCardiacRaycastMapper::VariantDefines(int blendMode, bool skipEmpty, bool shading,
+                                                    bool twoPhases) {
   const int mode = blendMode == MAXIMUM_INTENSITY_BLEND   ? 1
                    : blendMode == MINIMUM_INTENSITY_BLEND ? 2
                                                           : 0;
   return "#define BLEND_MODE " + std::to_string(mode) + "\n#define SKIP_EMPTY " +
          std::to_string(skipEmpty ? 1 : 0) + "\n#define SHADING " +
-         std::to_string(shading ? 1 : 0) + "\n";
+         std::to_string(shading ? 1 : 0) + "\n" + (twoPhases ? "#define TWO_PHASES 1\n" : "");
 }
 
 void vtkCardiacRaycastMapper::Fail(const std::string& message) {
@@ -80,14 +165,20 @@ void vtkCardiacRaycastMapper::Fail(const std::string& message) {
 }
 
 vtkImageData* vtkCardiacRaycastMapper::ValidatedInput() {
-  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  vtkImageData* image = nullptr;
+  if (this->PhaseTextures) {
+    image = this->PhaseTextures->geometryImage();
+  } else {
+    if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
+    image = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  }
   if (!image) {
     this->Fail("HWRC: no vtkImageData input");
     return nullptr;
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  if (!scalars || scalars->GetDataType() != VTK_SHORT || scalars->GetNumberOfComponents() != 1) {
+  if (!this->PhaseTextures &&
+      (!scalars || scalars->GetDataType() != VTK_SHORT || scalars->GetNumberOfComponents() != 1)) {
     this->Fail("HWRC: the input must hold one VTK_SHORT (int16 HU) component per voxel");
     return nullptr;
   }
@@ -102,20 +193,27 @@ vtkImageData* vtkCardiacRaycastMapper::ValidatedInput() {
 
 bool vtkCardiacRaycastMapper::PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) {
   const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;
-  const std::string problem =
-      this->Program->prepare(window, VariantDefines(this->GetBlendMode(), skip, this->Shading));
+  const std::string problem = this->Program->prepare(
+      window, VariantDefines(this->GetBlendMode(), skip, this->Shading, this->BlendsTwoPhases()));
   if (!problem.empty()) {
     this->Fail(problem);
     return false;
   }
   try {
-    this->VolumeTexture->update(window, image);
+    if (this->PhaseTextures)
+      this->PhaseTextures->update(window, this->FirstPhase);
+    else
+      this->VolumeTexture->update(window, image);
     if (this->TransferFunctionTime > this->TablesTime ||
         !this->Tables->preIntegrated()->GetHandle()) {
       this->Tables->update(window, this->TransferFunction);
       this->TablesTime.Modified();
     }
-    if (skip)
+    if (skip && this->PhaseTextures)
+      this->PhaseTextures->updateEmptySpace(window, this->TransferFunction,
+                                            this->TransferFunctionTime.GetMTime(),
+                                            cardio::RaycastTransferTables::binWidth());
+    else if (skip)
       this->EmptySpace->update(window, image, this->VolumeTexture->uploadCount(),
                                this->TransferFunction, this->TransferFunctionTime.GetMTime(),
                                cardio::RaycastTransferTables::binWidth());
@@ -171,9 +269,17 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
 
   vtkShaderProgram* program = this->Program->bind(window);
   const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;
-  vtkTextureObject* textures[5] = {this->VolumeTexture->texture(), this->Tables->preIntegrated(),
-                                   this->Tables->classification(), this->Depth->texture(),
-                                   skip ? this->EmptySpace->flags() : nullptr};
+  const bool twoPhases = this->BlendsTwoPhases();
+  vtkTextureObject* blockFlags = !skip                 ? nullptr
+                                 : this->PhaseTextures ? this->PhaseTextures->emptyFlags()
+                                                       : this->EmptySpace->flags();
+  vtkTextureObject* textures[6] = {
+      this->VolumeTextureShown(),
+      this->Tables->preIntegrated(),
+      this->Tables->classification(),
+      this->Depth->texture(),
+      blockFlags,
+      twoPhases ? this->PhaseTextures->texture(this->SecondPhase) : nullptr};
   for (vtkTextureObject* t : textures)
     if (t) t->Activate();
   // Without skipping the block sampler shares the volume's unit (both are 3D samplers).
@@ -182,12 +288,14 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
   uniforms.setTextureUnits(volumeUnit, textures[1]->GetTextureUnit(), textures[2]->GetTextureUnit(),
                            textures[3]->GetTextureUnit(),
                            skip ? textures[4]->GetTextureUnit() : volumeUnit);
+  if (twoPhases) uniforms.setPhaseBlend(textures[5]->GetTextureUnit(), this->Weight);
 
   const cardio::RaycastGeometry geometry(image, volume);
   double low[3], high[3];
   geometry.box(this, image, low, high);
-  const std::array<int, 3> blocks =
-      skip ? this->EmptySpace->grid()->blockCounts() : std::array<int, 3>{1, 1, 1};
+  const std::array<int, 3> blocks = !skip                 ? std::array<int, 3>{1, 1, 1}
+                                    : this->PhaseTextures ? this->PhaseTextures->blockCounts()
+                                                          : this->EmptySpace->grid()->blockCounts();
   uniforms.setCamera(renderer, viewport);
   uniforms.setVolume(geometry, low, high, blocks);
   uniforms.setClipping(this->GetClippingPlanes());
@@ -204,6 +312,10 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
 }
 
 double* vtkCardiacRaycastMapper::GetBounds() {
+  if (this->PhaseTextures) {
+    cardio::RaycastGeometry::dataBounds(this->PhaseTextures->geometryImage(), this->Bounds);
+    return this->Bounds;
+  }
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
   if (!image) {
     vtkMath::UninitializeBounds(this->Bounds);
@@ -220,6 +332,7 @@ void vtkCardiacRaycastMapper::ReleaseGraphicsResources(vtkWindow* window) {
   this->Tables->release(window);
   this->EmptySpace->release(window);
   this->Depth->release(window);
+  if (this->PhaseTextures) this->PhaseTextures->release(window);
   this->TablesTime = vtkTimeStamp();
 }
 
@@ -233,5 +346,14 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "TransferFunction revision: " << this->TransferFunction.revision() << "\n"
      << indent << "VolumeUploadCount: " << this->GetVolumeUploadCount() << "\n"
      << indent << "TableBuildCount: " << this->GetTableBuildCount() << "\n"
+     << indent << "PhaseSeries: "
+     << (this->PhaseTextures
+             ? std::to_string(this->PhaseTextures->size()) + " phases, showing " +
+                   std::to_string(this->FirstPhase) + " / " + std::to_string(this->SecondPhase) +
+                   " at weight " + std::to_string(this->GetPhaseWeight())
+             : std::string("none"))
+     << "\n"
+     << indent << "PhaseResidency: " << this->GetPhaseResidency() << "\n"
+     << indent << "TemporalInterpolation: " << (this->TemporalInterpolation ? "on" : "off") << "\n"
      << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

@@ -10,8 +10,16 @@
 // matrix (SetInputData / SetInputConnection). Colour and opacity come from the
 // cardio::TransferFunction given to SetTransferFunction; the vtkVolumeProperty's transfer
 // functions, shading and interpolation settings are ignored.
+//
+// 4D (paper 3.7, dynamic texture binding): SetPhaseSeries puts every phase on the GPU once as
+// its own texture (cardio::PhaseTextureSet) and then takes precedence over the input. Each frame
+// binds the phase SetPhase names, or the two phases bracketing SetCardiacTime's R-R fraction,
+// blending their HU with the bracket's weight (hu = mix(hu_k, hu_k+1, w)) unless temporal
+// interpolation is off (then phase k is shown). Program, tables and the empty-space flags (the
+// union of the phases' block ranges) are shared by all phases.
 #include <vtkVolumeMapper.h>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -20,8 +28,11 @@
 
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
+class vtkTextureObject;
 
 namespace cardio {
+class PhaseSeries;
+class PhaseTextureSet;
 class RaycastDepthTexture;
 class RaycastEmptySpace;
 class RaycastProgram;
@@ -69,7 +80,41 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
   // Why the last Render() drew nothing ("" after a successful frame).
   const std::string& GetLastError() const { return this->LastError; }
 
-  // 3D texture uploads so far: one per input change, none for camera or TF changes.
+  // The 4D series drawn instead of the input (copied); shows phase 0 until SetCardiacTime or
+  // SetPhase. The input becomes an image of the series' geometry without voxels (a vtkVolume
+  // draws only mappers that have an input). Throws std::invalid_argument for an empty series.
+  void SetPhaseSeries(const cardio::PhaseSeries& series);
+  // The same without a copy: the mapper shares the series (whose voxels stay untouched).
+  void SetPhaseSeries(std::shared_ptr<const cardio::PhaseSeries> series);
+  // Frees the phase textures and clears that placeholder input: give an input again to draw one.
+  void RemovePhaseSeries();
+  bool HasPhaseSeries() const { return static_cast<bool>(this->PhaseTextures); }
+  // Cardiac time as a fraction of R-R (wrapped into [0, 1)); picks the bracketing phases k, k+1
+  // and weight w with PhaseSeries::bracket. Throws std::logic_error without a series.
+  void SetCardiacTime(double fraction);
+  // Exactly phase k. Throws std::out_of_range naming the count when there is no such phase.
+  void SetPhase(int k);
+  // Blend the two bracketing phases (default) or show the first one only.
+  vtkSetMacro(TemporalInterpolation, bool);
+  vtkGetMacro(TemporalInterpolation, bool);
+  vtkBooleanMacro(TemporalInterpolation, bool);
+  // The phases a frame now binds and the weight of the second (0: one texture is sampled).
+  int GetFirstPhase() const { return static_cast<int>(this->FirstPhase); }
+  int GetSecondPhase() const { return static_cast<int>(this->SecondPhase); }
+  double GetPhaseWeight() const;
+  // GPU memory the phase textures hold (2 bytes per voxel per resident phase), 0 without one.
+  std::size_t GetPhaseTextureBytes() const;
+  // Bytes the phase textures may take; 0 (default) uses the free GPU memory where the GL reports
+  // it (GL_NVX_gpu_memory_info, GL_ATI_meminfo), else keeps every phase resident. Over budget a
+  // ring of resident phases is filled ahead of the phase shown (cardio::PhaseTextureSet).
+  void SetPhaseMemoryBudget(std::size_t bytes);
+  std::size_t GetPhaseMemoryBudget() const { return this->PhaseMemoryBudget; }
+  // Which mode the series is in, e.g. "all 10 phases resident (budget: no GPU memory query)" or
+  // "streaming ring of 3 of 10 phases (budget: configured)".
+  std::string GetPhaseResidency() const;
+
+  // 3D texture uploads so far: one per input change and one per phase of a series, none for
+  // camera, TF or phase changes (a streaming ring adds one per phase entering it).
   int GetVolumeUploadCount() const;
   // Pre-integration table builds so far: one per transfer-function change.
   int GetTableBuildCount() const;
@@ -89,13 +134,17 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
   bool Jitter = true;
   bool EmptySpaceSkipping = true;
   bool Shading = false;
+  bool TemporalInterpolation = true;
 
  private:
   vtkCardiacRaycastMapper(const vtkCardiacRaycastMapper&) = delete;
   void operator=(const vtkCardiacRaycastMapper&) = delete;
 
-  // The raycast.frag variant: BLEND_MODE 0/1/2 (composite, MIP, MinIP), SKIP_EMPTY, SHADING.
-  static std::string VariantDefines(int blendMode, bool skipEmpty, bool shading);
+  // The raycast.frag variant: BLEND_MODE 0/1/2 (composite, MIP, MinIP), SKIP_EMPTY, SHADING and
+  // TWO_PHASES (blend two phase textures).
+  static std::string VariantDefines(int blendMode, bool skipEmpty, bool shading, bool twoPhases);
+  bool BlendsTwoPhases() const;
+  vtkTextureObject* VolumeTextureShown() const;
   vtkImageData* ValidatedInput();
   bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image);
   void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image);
@@ -110,4 +159,8 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
   std::unique_ptr<cardio::RaycastTransferTables> Tables;
   std::unique_ptr<cardio::RaycastEmptySpace> EmptySpace;
   std::unique_ptr<cardio::RaycastDepthTexture> Depth;
+  std::unique_ptr<cardio::PhaseTextureSet> PhaseTextures;
+  std::size_t FirstPhase = 0, SecondPhase = 0;
+  double Weight = 0.0;
+  std::size_t PhaseMemoryBudget = 0;
 };

@@ -1,0 +1,208 @@
+#include "render/PhaseTextureSet.h"
+
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkTextureObject.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/EmptySpaceGrid.h"
+#include "io/VtkImageConversion.h"
+#include "render/RaycastVolumeTexture.h"
+
+namespace cardio {
+
+namespace {
+
+vtkSmartPointer<vtkImageData> structureOnly(const VolumeGeometry& g) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(g.dimensions.data());
+  image->SetSpacing(g.spacing.data());
+  image->SetOrigin(g.origin.data());
+  double d[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) d[3 * r + c] = g.direction[r][c];
+  image->SetDirectionMatrix(d);
+  return image;
+}
+
+// What differs between the placement of `image` and `first`, or "" when nothing does.
+std::string geometryDifference(vtkImageData* image, vtkImageData* first) {
+  const int* n = image->GetDimensions();
+  const int* n0 = first->GetDimensions();
+  if (n[0] != n0[0] || n[1] != n0[1] || n[2] != n0[2])
+    return "dimensions " + std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" +
+           std::to_string(n[2]) + " differ from phase 0's " + std::to_string(n0[0]) + "x" +
+           std::to_string(n0[1]) + "x" + std::to_string(n0[2]);
+  const auto near = [](const double* a, const double* b, int count) {
+    for (int i = 0; i < count; ++i)
+      if (std::abs(a[i] - b[i]) > 1e-6) return false;
+    return true;
+  };
+  if (!near(image->GetSpacing(), first->GetSpacing(), 3)) return "spacing differs from phase 0's";
+  if (!near(image->GetOrigin(), first->GetOrigin(), 3)) return "origin differs from phase 0's";
+  if (!near(image->GetDirectionMatrix()->GetData(), first->GetDirectionMatrix()->GetData(), 9))
+    return "direction matrix differs from phase 0's";
+  return "";
+}
+
+}  // namespace
+
+PhaseTextureSet::PhaseTextureSet(std::shared_ptr<const PhaseSeries> series)
+    : series_(std::move(series)), flags_(vtkSmartPointer<vtkTextureObject>::New()) {
+  if (!series_ || series_->empty())
+    throw std::invalid_argument("4D series: no phases to put on the GPU");
+  phaseSlot_.assign(series_->size(), -1);
+  capacity_ = series_->size();
+  geometryImage_ = structureOnly(series_->geometry());
+  buildUnionRanges();
+}
+
+PhaseTextureSet::~PhaseTextureSet() = default;
+
+PhaseSeries PhaseTextureSet::seriesFromImages(const std::vector<vtkImageData*>& images,
+                                              const std::vector<double>& rrPercent,
+                                              double rrIntervalMs) {
+  if (images.size() != rrPercent.size())
+    throw std::invalid_argument("4D series: " + std::to_string(images.size()) + " images but " +
+                                std::to_string(rrPercent.size()) + " R-R positions");
+  PhaseSeries series(rrIntervalMs);
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const std::string source = "4D series phase " + std::to_string(k);
+    if (!images[k]) throw std::invalid_argument(source + ": no image");
+    const std::string difference = k == 0 ? "" : geometryDifference(images[k], images[0]);
+    if (!difference.empty()) throw std::invalid_argument(source + ": " + difference);
+    series.add(fromVtkImage(images[k], source), rrPercent[k], source);
+  }
+  return series;
+}
+
+void PhaseTextureSet::buildUnionRanges() {
+  for (std::size_t k = 0; k < series_->size(); ++k) {
+    const EmptySpaceGrid grid(series_->phase(k).volume);
+    if (k == 0) {
+      blockCounts_ = grid.blockCounts();
+      unionMin_ = grid.minimum();
+      unionMax_ = grid.maximum();
+      continue;
+    }
+    for (std::size_t b = 0; b < unionMin_.size(); ++b) {
+      unionMin_[b] = std::min(unionMin_[b], grid.minimum()[b]);
+      unionMax_[b] = std::max(unionMax_[b], grid.maximum()[b]);
+    }
+  }
+}
+
+void PhaseTextureSet::setMemoryBudget(std::size_t bytes) {
+  budget_ = bytes;
+  if (!context_) return;
+  context_->MakeCurrent();
+  release(context_);
+}
+
+void PhaseTextureSet::decideCapacity() {
+  std::size_t budget = budget_;
+  budgetSource_ = "configured";
+  if (budget == 0) {
+    budgetSource_ = "no GPU memory query";
+    GLint kb[4] = {0, 0, 0, 0};
+    if (glewIsSupported("GL_NVX_gpu_memory_info")) {
+      glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, kb);
+      budgetSource_ = "GL_NVX_gpu_memory_info";
+    } else if (glewIsSupported("GL_ATI_meminfo")) {
+      glGetIntegerv(GL_TEXTURE_FREE_MEMORY_ATI, kb);  // kb[0]: total free in the texture pool
+      budgetSource_ = "GL_ATI_meminfo";
+    }
+    // Leave a tenth of the free memory to framebuffers, tables and other props.
+    budget = kb[0] > 0 ? static_cast<std::size_t>(kb[0]) * 1024 / 10 * 9 : 0;
+  }
+  const std::size_t n = series_->size();
+  // Blending needs the bracketing pair on the GPU together: never fewer than two.
+  capacity_ = budget == 0 ? n : std::min(n, std::max<std::size_t>(budget / phaseBytes(), 2));
+}
+
+void PhaseTextureSet::update(vtkOpenGLRenderWindow* window, std::size_t first) {
+  if (window != context_) {
+    if (context_) release(context_);
+    context_ = window;
+    decideCapacity();
+    slots_.resize(capacity_);
+    slotPhase_.assign(capacity_, -1);
+  }
+  const std::size_t n = size();
+  const auto wanted = [&](int phase) {
+    return phase >= 0 && (static_cast<std::size_t>(phase) + n - first) % n < capacity_;
+  };
+  for (std::size_t ahead = 0; ahead < capacity_; ++ahead) {
+    const std::size_t phase = (first + ahead) % n;
+    if (phaseSlot_[phase] >= 0) continue;
+    // A free slot, else the one holding a phase that left the ring.
+    std::size_t slot = 0;
+    while (slotPhase_[slot] >= 0 && wanted(slotPhase_[slot])) ++slot;
+    uploadInto(slot, phase);
+  }
+}
+
+void PhaseTextureSet::uploadInto(std::size_t slot, std::size_t phase) {
+  if (slotPhase_[slot] >= 0) phaseSlot_[slotPhase_[slot]] = -1;
+  if (!slots_[slot]) slots_[slot] = vtkSmartPointer<vtkTextureObject>::New();
+  const Volume& volume = series_->phase(phase).volume;
+  RaycastVolumeTexture::upload(slots_[slot], context_, volume.geometry().dimensions, volume.data());
+  slotPhase_[slot] = static_cast<int>(phase);
+  phaseSlot_[phase] = static_cast<int>(slot);
+  ++uploads_;
+}
+
+vtkTextureObject* PhaseTextureSet::texture(std::size_t phase) const {
+  const int slot = phaseSlot_.at(phase);
+  return slot < 0 ? nullptr : slots_[slot].Get();
+}
+
+std::size_t PhaseTextureSet::phaseBytes() const {
+  return series_->geometry().voxelCount() * sizeof(int16_t);
+}
+
+std::size_t PhaseTextureSet::gpuBytes() const {
+  return phaseBytes() *
+         std::count_if(slotPhase_.begin(), slotPhase_.end(), [](int phase) { return phase >= 0; });
+}
+
+void PhaseTextureSet::updateEmptySpace(vtkOpenGLRenderWindow* window, const TransferFunction& tf,
+                                       vtkMTimeType tfTime, double huMargin) {
+  const bool resident = flags_->GetHandle() && flags_->GetContext() == window;
+  if (resident && tfTime == classifiedTime_) return;
+  empty_.resize(unionMin_.size());
+  std::vector<std::uint8_t> texels(unionMin_.size());
+  for (std::size_t b = 0; b < unionMin_.size(); ++b) {
+    empty_[b] = tf.maxOpacity(unionMin_[b] - huMargin, unionMax_[b] + huMargin) == 0.0;
+    texels[b] = empty_[b] ? 255 : 0;  // normalised, an empty block reads 1.0 in the shader
+  }
+  classifiedTime_ = tfTime;
+  flags_->SetContext(window);
+  flags_->SetInternalFormat(GL_R8);
+  flags_->SetFormat(GL_RED);
+  flags_->SetDataType(GL_UNSIGNED_BYTE);
+  flags_->SetMinificationFilter(vtkTextureObject::Nearest);
+  flags_->SetMagnificationFilter(vtkTextureObject::Nearest);
+  const auto& n = blockCounts_;
+  if (!flags_->Create3DFromRaw(n[0], n[1], n[2], 1, VTK_UNSIGNED_CHAR, texels.data()))
+    throw std::runtime_error("HWRC: the GL refused the 4D series' empty-space block texture");
+}
+
+void PhaseTextureSet::release(vtkWindow* window) {
+  for (auto& texture : slots_)
+    if (texture) texture->ReleaseGraphicsResources(window);
+  slots_.clear();
+  slotPhase_.clear();
+  phaseSlot_.assign(phaseSlot_.size(), -1);
+  context_ = nullptr;
+  flags_->ReleaseGraphicsResources(window);
+  classifiedTime_ = 0;
+}
+
+}  // namespace cardio

@@ -1,0 +1,333 @@
+// 4D rendering through dynamic texture binding (paper 3.7): every phase of a series resident as
+// its own texture, the phase (or two phases blended in time) a frame shows bound per frame. The
+// series path must draw exactly what the same volume gives through SetInputData, and the
+// blend mix(hu_k, hu_k+1, w) what the blended volume gives; all within 0.5/255 RMSE on a float
+// (RGBA32F) target.
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+#include <vtkFramebufferPass.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPixelBufferObject.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextureObject.h>
+#include <vtkVolume.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "core/PhaseSeries.h"
+#include "core/RgbaImage.h"
+#include "core/TransferFunction.h"
+#include "core/Volume.h"
+#include "io/VtkImageConversion.h"
+#include "render/CameraSetup.h"
+#include "render/PhaseTextureSet.h"
+#include "render/SharedXDisplay.h"
+#include "render/vtkCardiacRaycastMapper.h"
+
+namespace cardio {
+namespace {
+
+constexpr int kSize = 32;
+constexpr int kPixels = 96;
+
+VolumeGeometry cube(int n = kSize) {
+  VolumeGeometry g;
+  g.dimensions = {n, n, n};
+  g.spacing = {1.0, 1.0, 1.2};
+  g.origin = {-10.0, 5.0, 20.0};
+  return g;
+}
+
+// Phase k of a beating phantom: fat in air, a contrast sphere that moves (along the
+// diagonal) and swells with k, and a fixed bone rod
+// beside it.
+Volume beatingPhase(int k) {
+  Volume v(cube());
+  std::mt19937 rng(11 + k);
+  std::normal_distribution<double> noise(0.0, 15.0);
+  const double c = -0.12 + 0.08 * k, r2 = 0.015 + 0.006 * k;
+  for (int z = 0; z < kSize; ++z)
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const double px = (x + 0.5) / kSize - 0.5, py = (y + 0.5) / kSize - 0.5,
+                     pz = (z + 0.5) / kSize - 0.5;
+        double hu = -1000.0;
+        if (px * px + py * py < 0.2) hu = -100.0 + noise(rng);
+        if ((px - c) * (px - c) + (py - c) * (py - c) + (pz + c) * (pz + c) < r2)
+          hu = 400.0 + noise(rng);
+        if (std::abs(px + 0.3) < 0.04 && std::abs(py) < 0.04) hu = 1200.0;
+        v.at(x, y, z) = static_cast<int16_t>(std::clamp(hu, -1024.0, 3071.0));
+      }
+  return v;
+}
+
+Volume constant(int16_t hu) { return Volume(cube(), hu); }
+
+PhaseSeries beatingSeries(int phases) {
+  PhaseSeries series;
+  for (int k = 0; k < phases; ++k) series.add(beatingPhase(k), 100.0 * k / phases);
+  return series;
+}
+
+// What the shader's blend gives, rounded to int16: the volume to compare a blended frame with.
+Volume blended(const Volume& a, const Volume& b, double w) {
+  Volume out(a.geometry());
+  for (std::size_t i = 0; i < a.voxelCount(); ++i)
+    out.data()[i] = static_cast<int16_t>(std::lround((1.0 - w) * a.data()[i] + w * b.data()[i]));
+  return out;
+}
+
+double rmse255(const RgbaImage& a, const RgbaImage& b) {
+  double sum = 0;
+  for (std::size_t p = 0; p < a.pixelCount(); ++p)
+    for (int ch = 0; ch < 3; ++ch) {
+      const double d = 255.0 * (a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
+      sum += d * d;
+    }
+  return std::sqrt(sum / (3.0 * a.pixelCount()));
+}
+
+void report(const std::string& what, double value) {
+  std::cout << "[ phases ] " << ::testing::UnitTest::GetInstance()->current_test_info()->name()
+            << ": " << what << " " << value << "\n";
+}
+
+// One offscreen window drawing HWRC into an RGBA32F target (as test_hwrc's HwrcScene).
+class Scene {
+ public:
+  explicit Scene(int blendMode = vtkVolumeMapper::COMPOSITE_BLEND) {
+    mapper_->SetTransferFunction(TransferFunction::preset("cardiac"));
+    mapper_->SetJitter(false);
+    mapper_->SetBlendMode(blendMode);
+    prop_->SetMapper(mapper_);
+    renderer_->SetBackground(0.2, 0.4, 0.6);
+    renderer_->AddVolume(prop_);
+    attachSharedXDisplay(window_);
+    window_->SetOffScreenRendering(1);
+    window_->SetMultiSamples(0);
+    window_->SetAlphaBitPlanes(1);
+    window_->SetSize(kPixels, kPixels);
+    window_->AddRenderer(renderer_);
+    ViewSpec view;
+    setupCamera(renderer_->GetActiveCamera(), cube(), view);
+    renderer_->GetActiveCamera()->Azimuth(25);
+    renderer_->GetActiveCamera()->Elevation(15);
+    target_->SetDelegatePass(steps_);
+    target_->SetColorFormat(vtkTextureObject::Float32);
+    target_->SetDepthFormat(vtkTextureObject::Float32);
+    renderer_->SetPass(target_);
+  }
+
+  vtkCardiacRaycastMapper* mapper() { return mapper_; }
+
+  void setInput(const Volume& volume) {
+    image_ = toVtkImage(volume);
+    mapper_->SetInputData(image_);
+  }
+
+  RgbaImage render() {
+    window_->Render();
+    EXPECT_EQ(mapper_->GetLastError(), "");
+    window_->MakeCurrent();
+    vtkPixelBufferObject* pbo = target_->GetColorTexture()->Download();
+    const float* data = static_cast<const float*>(pbo->MapPackedBuffer());
+    RgbaImage out(kPixels, kPixels);
+    std::copy(data, data + 4 * out.pixelCount(), out.rgba().begin());
+    pbo->UnmapPackedBuffer();
+    pbo->Delete();
+    return out;
+  }
+
+ private:
+  vtkNew<vtkRenderStepsPass> steps_;
+  vtkNew<vtkFramebufferPass> target_;
+  vtkSmartPointer<vtkImageData> image_;
+  vtkNew<vtkCardiacRaycastMapper> mapper_;
+  vtkNew<vtkVolume> prop_;
+  vtkNew<vtkRenderer> renderer_;
+  vtkNew<vtkRenderWindow> window_;
+};
+
+RgbaImage renderAlone(const Volume& volume, int blendMode = vtkVolumeMapper::COMPOSITE_BLEND) {
+  Scene scene(blendMode);
+  scene.setInput(volume);
+  return scene.render();
+}
+
+TEST(PhaseTextureSet, SeriesPhaseMatchesThatPhaseLoadedAlone) {
+  const PhaseSeries series = beatingSeries(4);
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(series);
+  scene.mapper()->SetPhase(2);
+  const RgbaImage viaSeries = scene.render();
+  const double rmse = rmse255(viaSeries, renderAlone(series.phase(2).volume));
+  report("RMSE vs phase 2 alone (/255)", rmse);
+  EXPECT_LE(rmse, 0.5);
+  // The phases differ enough that binding a neighbour would be caught.
+  const double neighbour = rmse255(viaSeries, renderAlone(series.phase(1).volume));
+  report("RMSE vs phase 1 alone (/255)", neighbour);
+  EXPECT_GT(neighbour, 2.0);
+}
+
+TEST(PhaseTextureSet, CardiacTimeAtAPhasePositionRendersExactlyThatPhase) {
+  const PhaseSeries series = beatingSeries(4);
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(series);
+  scene.mapper()->SetPhase(3);
+  const RgbaImage exact = scene.render();
+  scene.mapper()->SetCardiacTime(series.phase(3).rrPercent / 100.0);
+  EXPECT_EQ(scene.mapper()->GetFirstPhase(), 3);
+  EXPECT_EQ(scene.mapper()->GetPhaseWeight(), 0.0);
+  const double rmse = rmse255(scene.render(), exact);
+  report("RMSE cardiac time 0.75 vs SetPhase(3) (/255)", rmse);
+  EXPECT_EQ(rmse, 0.0);
+}
+
+TEST(PhaseTextureSet, HalfwayBetweenConstantPhasesShowsTheMeanHu) {
+  // MIP of constant volumes: every pixel is the transfer function at the blended HU.
+  PhaseSeries series;
+  series.add(constant(100), 0.0);
+  series.add(constant(600), 50.0);
+  Scene scene(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+  scene.mapper()->SetPhaseSeries(series);
+  scene.mapper()->SetCardiacTime(0.25);
+  EXPECT_EQ(scene.mapper()->GetFirstPhase(), 0);
+  EXPECT_EQ(scene.mapper()->GetSecondPhase(), 1);
+  EXPECT_DOUBLE_EQ(scene.mapper()->GetPhaseWeight(), 0.5);
+  const RgbaImage half = scene.render();
+  const int blend = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  const double rmse = rmse255(half, renderAlone(constant(350), blend));
+  report("RMSE vs constant 350 HU alone (/255)", rmse);
+  EXPECT_LE(rmse, 0.5);
+  EXPECT_GT(rmse255(half, renderAlone(constant(100), blend)), 2.0);
+  EXPECT_GT(rmse255(half, renderAlone(constant(600), blend)), 2.0);
+}
+
+TEST(PhaseTextureSet, BlendedFrameMatchesTheBlendedVolumeWithSkipping) {
+  // The sphere moves between the phases: an empty-space grid of one phase only would cut the
+  // other phase's sphere out of the blend; the union grid must not.
+  const PhaseSeries series = beatingSeries(4);
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(series);
+  scene.mapper()->SetCardiacTime(0.25 + 0.25 * 0.4);  // phases 1 and 2, w = 0.4
+  EXPECT_NEAR(scene.mapper()->GetPhaseWeight(), 0.4, 1e-12);
+  const RgbaImage frame = scene.render();
+  const Volume expected = blended(series.phase(1).volume, series.phase(2).volume, 0.4);
+  const double rmse = rmse255(frame, renderAlone(expected));
+  report("RMSE vs CPU-blended volume alone (/255)", rmse);
+  EXPECT_LE(rmse, 0.5);
+  scene.mapper()->TemporalInterpolationOff();
+  EXPECT_EQ(scene.mapper()->GetPhaseWeight(), 0.0);
+  EXPECT_LE(rmse255(scene.render(), renderAlone(series.phase(1).volume)), 0.5);
+}
+
+TEST(PhaseTextureSet, EachPhaseIsUploadedOnceWhateverThePhasesShown) {
+  const int n = 5;
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(std::make_shared<const PhaseSeries>(beatingSeries(n)));
+  scene.render();
+  EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), n);
+  for (int frame = 0; frame < 20; ++frame) {
+    scene.mapper()->SetCardiacTime(frame / 20.0);
+    scene.render();
+  }
+  EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), n);
+  EXPECT_EQ(scene.mapper()->GetPhaseTextureBytes(),
+            static_cast<std::size_t>(n) * kSize * kSize * kSize * 2);
+}
+
+TEST(PhaseTextureSet, SmallSeriesStaysResidentUnderTheDefaultBudget) {
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(beatingSeries(3));
+  scene.render();
+  const std::string residency = scene.mapper()->GetPhaseResidency();
+  std::cout << "[ phases ] default residency: " << residency << "\n";
+  EXPECT_EQ(residency.rfind("all 3 phases resident", 0), 0u) << residency;
+}
+
+TEST(PhaseTextureSet, OverBudgetARingStreamsThePhasesAheadAndStillRendersThemExactly) {
+  const int n = 5;
+  const std::size_t phaseBytes = std::size_t{kSize} * kSize * kSize * 2;
+  const PhaseSeries series = beatingSeries(n);
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(series);
+  scene.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  scene.render();
+  EXPECT_NE(scene.mapper()->GetPhaseResidency().find("ring of 3 of 5"), std::string::npos)
+      << scene.mapper()->GetPhaseResidency();
+  EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), 3);  // phases 0, 1, 2
+  EXPECT_EQ(scene.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
+  // Playing forward: phases 1, 2, 3 and 4 become the first, each bringing one phase in.
+  for (int frame = 0; frame < 20; ++frame) {
+    scene.mapper()->SetCardiacTime(frame / 20.0);
+    scene.render();
+  }
+  EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), 3 + 4);
+  EXPECT_EQ(scene.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
+  scene.mapper()->SetPhase(1);  // behind the ring: streamed in again
+  EXPECT_LE(rmse255(scene.render(), renderAlone(series.phase(1).volume)), 0.5);
+  scene.mapper()->SetCardiacTime(0.6 + 0.2 * 0.3);  // phases 3 and 4, w = 0.3
+  const double rmse = rmse255(
+      scene.render(), renderAlone(blended(series.phase(3).volume, series.phase(4).volume, 0.3)));
+  report("ring: RMSE of a blended frame vs CPU-blended volume (/255)", rmse);
+  EXPECT_LE(rmse, 0.5);
+}
+
+TEST(PhaseTextureSet, InputPathWorksAgainAfterTheSeriesIsRemoved) {
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(beatingSeries(2));
+  scene.render();
+  scene.mapper()->RemovePhaseSeries();
+  EXPECT_FALSE(scene.mapper()->HasPhaseSeries());
+  EXPECT_EQ(scene.mapper()->GetDataSetInput(), nullptr);
+  scene.setInput(beatingPhase(3));
+  EXPECT_LE(rmse255(scene.render(), renderAlone(beatingPhase(3))), 0.5);
+}
+
+TEST(PhaseTextureSet, RefusesPhasesOfDifferentGeometry) {
+  const auto first = toVtkImage(beatingPhase(0));
+  const auto smaller = toVtkImage(Volume(cube(16), -1000));
+  try {
+    PhaseTextureSet::seriesFromImages({first, smaller}, {0.0, 50.0});
+    FAIL() << "a 16^3 phase after a 32^3 one was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("phase 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dimensions"), std::string::npos) << e.what();
+  }
+  const auto shifted = toVtkImage(beatingPhase(1));
+  shifted->SetSpacing(1.0, 1.0, 2.0);
+  EXPECT_THROW(PhaseTextureSet::seriesFromImages({first, shifted}, {0.0, 50.0}),
+               std::invalid_argument);
+  const auto same = toVtkImage(beatingPhase(1));
+  EXPECT_EQ(PhaseTextureSet::seriesFromImages({first, same}, {0.0, 50.0}).size(), 2u);
+  // Through PhaseSeries itself.
+  PhaseSeries series;
+  series.add(beatingPhase(0), 0.0);
+  EXPECT_THROW(series.add(Volume(cube(16), -1000), 50.0), std::invalid_argument);
+}
+
+TEST(PhaseTextureSet, BadPhaseRequestsAreClearErrors) {
+  vtkNew<vtkCardiacRaycastMapper> mapper;
+  EXPECT_THROW(mapper->SetCardiacTime(0.5), std::logic_error);
+  EXPECT_THROW(mapper->SetPhaseSeries(PhaseSeries()), std::invalid_argument);
+  mapper->SetPhaseSeries(beatingSeries(3));
+  try {
+    mapper->SetPhase(3);
+    FAIL() << "phase 3 of 3 was accepted";
+  } catch (const std::out_of_range& e) {
+    EXPECT_NE(std::string(e.what()).find("3 phases"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cardio
