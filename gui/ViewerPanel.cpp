@@ -34,6 +34,25 @@ void ViewerPanel::drawRenderer(CardiacScene& scene) {
   // SOFTRC follows RENDERING.md alone: the Phong shading of the GPU renderers is not in it.
   if (scene.mapper() == SceneMapper::Softrc)
     ImGui::TextDisabled("softrc: CPU raycaster, unshaded; redraws when the view changes");
+  // Paper 3.7: HWRC keeps the phases on the GPU and binds them per frame.
+  if (scene.mapper() == SceneMapper::Hwrc)
+    ImGui::TextDisabled("hwrc: %s", scene.phaseResidency().c_str());
+}
+
+void ViewerPanel::drawPhaseControls(CineClock& clock, CardiacScene& scene,
+                                    CineClock::Clock::time_point now) {
+  // Choosing a phase freezes the beat there, as stepping does.
+  const int shown = static_cast<int>(clock.phaseIndex(now));
+  int phase = shown + 1;
+  if (ImGui::SliderInt("phase##slider", &phase, 1, static_cast<int>(clock.phaseCount()))) {
+    if (!clock.paused()) clock.pause(now);
+    clock.stepPhase(phase - 1 - shown);
+  }
+  bool interpolate = scene.temporalInterpolation();
+  if (ImGui::Checkbox("temporal interpolation", &interpolate))
+    scene.setTemporalInterpolation(interpolate);
+  if (scene.temporalInterpolation() && scene.mapper() != SceneMapper::Hwrc)
+    ImGui::TextDisabled("%s draws the nearer phase", sceneMapperName(scene.mapper()).c_str());
 }
 
 void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSecond,
@@ -44,7 +63,8 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
   const std::size_t k = clock.phaseIndex(now);
   ImGui::Text("phase       %zu / %zu  (%.0f %% R-R)", k + 1, clock.phaseCount(),
               clock.phasePercent(k));
-  ImGui::Text("cardiac time %6.0f ms of %.0f", clock.cardiacTimeMs(now), clock.rrIntervalMs());
+  ImGui::Text("cardiac time %6.0f ms of %.0f  (%.1f %% R-R)", clock.cardiacTimeMs(now),
+              clock.rrIntervalMs(), 100.0 * clock.cardiacFraction(now));
   ImGui::Text("frame rate  %6.1f fps", framesPerSecond);
 
   float bpm = static_cast<float>(clock.heartRateBpm());
@@ -62,6 +82,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
     ImGui::SameLine();
     if (ImGui::ArrowButton("##next", ImGuiDir_Right)) clock.stepPhase(1);
   }
+  drawPhaseControls(clock, scene, now);
 
   if (ImGui::BeginCombo("transfer fn", presetNames_[preset_].c_str())) {
     for (int i = 0; i < static_cast<int>(presetNames_.size()); ++i) {
@@ -81,7 +102,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
   ImGui::SameLine();
   if (ImGui::Button("reset view")) scene.resetCamera();
   ImGui::TextDisabled("drag: rotate  right/wheel: zoom  middle: pan");
-  ImGui::TextDisabled("space: pause  arrows: step  m: renderer  q/Esc: quit");
+  ImGui::TextDisabled("space: pause  arrows: step  i: interpolation  m: renderer  q/Esc: quit");
   ImGui::End();
 }
 

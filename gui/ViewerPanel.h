@@ -1,7 +1,8 @@
 #pragma once
 // The workstation's Dear ImGui panel: phase (k / N, R-R %), cardiac time, smoothed frame rate,
-// an editable heart rate that sets the cine rate, play/pause, the transfer-function preset and
-// the renderer (hwrc, vtk-gpu or softrc).
+// an editable heart rate that sets the cine rate, play/pause, step, a phase slider, the
+// temporal-interpolation switch, the transfer-function preset and the renderer (hwrc, vtk-gpu
+// or softrc) with HWRC's phase residency.
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ class ViewerPanel {
  private:
   // The renderer combo (hwrc, vtk-gpu, softrc), why HWRC is not available, SOFTRC's notes.
   void drawRenderer(CardiacScene& scene);
+  // The phase slider (pauses on the chosen phase) and the temporal-interpolation checkbox.
+  void drawPhaseControls(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
 
   std::vector<std::string> presetNames_;
   int preset_ = 0;

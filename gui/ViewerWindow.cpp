@@ -156,6 +156,10 @@ void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
     case GLFW_KEY_M:
       if (action == GLFW_PRESS) self.scene_.cycleMapper();
       break;
+    case GLFW_KEY_I:
+      if (action == GLFW_PRESS)
+        self.scene_.setTemporalInterpolation(!self.scene_.temporalInterpolation());
+      break;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q:
       glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -201,7 +205,11 @@ void ViewerWindow::onScroll(GLFWwindow* window, double, double dy) {
 }
 
 void ViewerWindow::drawFrame(CineClock::Clock::time_point now) {
-  scene_.showPhase(clock_.phaseIndex(now));
+  // Interpolated: the continuous cardiac time (paper 3.7); else the clock's phase.
+  if (scene_.temporalInterpolation())
+    scene_.showCardiacTime(clock_.cardiacFraction(now));
+  else
+    scene_.showPhase(clock_.phaseIndex(now));
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   const int* size = renderWindow_->GetSize();

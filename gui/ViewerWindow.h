@@ -2,7 +2,8 @@
 // The workstation window: GLFW owns the window and its OpenGL context, VTK draws the scene
 // into it through vtkGenericOpenGLRenderWindow, the ImGui panel is drawn on top, and the
 // phantom beats on a CineClock. Mouse and keys go to ImGui first, then to the camera; 'm'
-// cycles the scene's renderer (hwrc -> vtk-gpu -> softrc).
+// cycles the scene's renderer (hwrc -> vtk-gpu -> softrc), 'i' switches temporal
+// interpolation (the continuous cardiac time instead of the phase index).
 #include <vtkSmartPointer.h>
 
 #include <stdexcept>

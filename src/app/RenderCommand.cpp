@@ -1,4 +1,5 @@
-// `cardio4d render INPUT --out FILE.png|.exr ...`: one frame of one phase by any mapper.
+// `cardio4d render INPUT --out FILE.png|.exr ...`: one frame of one phase, or of one cardiac
+// time, by any mapper.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -13,10 +14,14 @@ namespace cardio {
 namespace {
 
 const char* kUsage =
-    "usage: cardio4d render INPUT --out FILE.png|.exr [--phase K] [--mapper M] [--step S]\n"
-    "                [--size WxH] [--view azimuth,elevation,zoom[,parallel]] [--tf PRESET]\n"
-    "                [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
-    "                [--repeats N] [--json]\n";
+    "usage: cardio4d render INPUT --out FILE.png|.exr [--phase K | --time T] [--mapper M]\n"
+    "                [--step S] [--size WxH] [--view azimuth,elevation,zoom[,parallel]]\n"
+    "                [--tf PRESET] [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
+    "                [--repeats N] [--json]\n"
+    "  --phase K   phase K of the series (default 0)\n"
+    "  --time T    cardiac time T, a fraction of R-R in [0, 1): hwrc blends the two phases\n"
+    "              bracketing it (temporal interpolation); the other mappers render the\n"
+    "              nearer phase and say so on stderr\n";
 
 void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
@@ -36,7 +41,8 @@ void parseSize(const std::string& text, int& width, int& height) {
 
 int runRender(const std::vector<std::string>& args) {
   const ArgParser p(
-      args, {"out", "phase", "mapper", "step", "size", "view", "tf", "blend", "repeats", "ert"},
+      args,
+      {"out", "phase", "time", "mapper", "step", "size", "view", "tf", "blend", "repeats", "ert"},
       {"json", "no-jitter"});
   if (p.helpRequested()) {
     std::cout << kUsage;
@@ -64,13 +70,26 @@ int runRender(const std::vector<std::string>& args) {
   request.jitter = !p.has("no-jitter");
   const TransferFunction tf = TransferFunction::preset(p.value("tf", "cardiac"));
 
+  if (p.has("phase") && p.has("time"))
+    throw UsageError(std::string("give --phase or --time, not both\n") + kUsage);
+  if (p.has("time")) {
+    const double t = p.number("time", 0.0);
+    if (!(t >= 0.0 && t < 1.0))
+      throw UsageError("--time expects a fraction of R-R in [0, 1), not " + *p.value("time"));
+    request.cardiacTime = t;
+  }
+
   const PhaseSeries series = loadSeries(p.positionals()[0]);
   const int phase = p.integer("phase", 0);
   if (phase < 0 || static_cast<std::size_t>(phase) >= series.size())
     throw UsageError("--phase " + std::to_string(phase) + " out of range: " + p.positionals()[0] +
                      " has " + std::to_string(series.size()) + " phase(s)");
 
-  const RenderResult result = renderTimed(series.phase(phase).volume, tf, request);
+  if (request.cardiacTime && request.mapper != "hwrc")
+    std::cerr << "note: " << request.mapper << " has no temporal interpolation: --time "
+              << *request.cardiacTime << " renders the nearer phase "
+              << nearerPhase(series, *request.cardiacTime) << "\n";
+  const RenderResult result = renderSeries(series, phase, tf, request);
   writeImage(result.image, *out);
   if (p.has("json")) {
     nlohmann::json j = {
@@ -78,6 +97,9 @@ int runRender(const std::vector<std::string>& args) {
         {"step", result.step},
         {"size", std::to_string(request.width) + "x" + std::to_string(request.height)},
         {"ms", result.milliseconds},
+        {"phase", request.cardiacTime ? nlohmann::json(nullptr) : nlohmann::json(phase)},
+        {"time",
+         request.cardiacTime ? nlohmann::json(*request.cardiacTime) : nlohmann::json(nullptr)},
         {"output", *out}};
     std::cout << j.dump() << "\n";
   } else {

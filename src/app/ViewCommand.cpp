@@ -1,6 +1,7 @@
 // `cardio4d view [INPUT]`: the workstation window on a 4D series (the built-in phantom by
 // default), or a few phases rendered offscreen to PNG when there is no window to open.
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -124,7 +125,8 @@ int runView(const std::vector<std::string>& argv) {
     throw std::runtime_error(
         "no display: run under xvfb-run, e.g. xvfb-run -a cardio4d view --headless");
 
-  CardiacScene scene(loadSeries(input));
+  // Shared with HWRC, which keeps every phase on the GPU: no second copy of the voxels.
+  CardiacScene scene(std::make_shared<const PhaseSeries>(loadSeries(input)));
   // The workstation opens on the heart alone (ribs, sternum and spine cropped away), shaded.
   scene.setCropToHeart(true);
   scene.setShading(true);

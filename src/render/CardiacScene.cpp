@@ -100,8 +100,15 @@ std::string sceneMapperName(SceneMapper mapper) {
 }
 
 CardiacScene::CardiacScene(const PhaseSeries& series, const TransferFunction& transferFunction)
-    : rrIntervalMs_(series.rrIntervalMs()), transferFunction_(transferFunction) {
-  if (series.empty()) throw std::invalid_argument("cardiac scene: the series has no phases");
+    : CardiacScene(std::make_shared<const PhaseSeries>(series), transferFunction) {}
+
+CardiacScene::CardiacScene(std::shared_ptr<const PhaseSeries> shared,
+                           const TransferFunction& transferFunction)
+    : series_(std::move(shared)), transferFunction_(transferFunction) {
+  if (!series_ || series_->empty())
+    throw std::invalid_argument("cardiac scene: the series has no phases");
+  const PhaseSeries& series = *series_;
+  rrIntervalMs_ = series.rrIntervalMs();
   for (std::size_t k = 0; k < series.size(); ++k) {
     phases_.push_back(toVtkImage(series.phase(k).volume));
     phasePercent_.push_back(series.phase(k).rrPercent);
@@ -110,7 +117,9 @@ CardiacScene::CardiacScene(const PhaseSeries& series, const TransferFunction& tr
   softRaycasters_.resize(phases_.size());
   locateHeart(series);
   hwrc_ = vtkSmartPointer<vtkCardiacRaycastMapper>::New();
-  hwrc_->SetInputData(phases_[0]);
+  // Every phase uploaded once, then bound per frame (paper 3.7).
+  hwrc_->SetPhaseSeries(series_);
+  cardiacTime_ = phasePercent_[0] / 100.0;
   vtkGpu_ = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
   vtkGpu_->SetInputData(phases_[0]);
   volume_ = vtkSmartPointer<vtkVolume>::New();
@@ -152,9 +161,35 @@ void CardiacScene::showPhase(std::size_t k) {
   if (k >= phases_.size())
     throw std::out_of_range("cardiac scene: phase " + std::to_string(k) + " of " +
                             std::to_string(phases_.size()));
+  showingTime_ = false;
+  cardiacTime_ = phasePercent_[k] / 100.0;
+  hwrc_->SetPhase(static_cast<int>(k));
+  showVtkPhase(k);
+}
+
+void CardiacScene::showCardiacTime(double fraction) {
+  if (!std::isfinite(fraction))
+    throw std::invalid_argument("cardiac scene: cardiac time is not a number");
+  fraction -= std::floor(fraction);
+  const PhaseSeries::Bracket b = series_->bracket(fraction);
+  showingTime_ = true;
+  cardiacTime_ = fraction;
+  hwrc_->SetTemporalInterpolation(interpolate_);
+  hwrc_->SetCardiacTime(fraction);
+  showVtkPhase(interpolate_ && b.weight >= 0.5 ? b.second : b.first);
+}
+
+void CardiacScene::setTemporalInterpolation(bool interpolate) {
+  interpolate_ = interpolate;
+  hwrc_->SetTemporalInterpolation(interpolate);
+  if (showingTime_) showCardiacTime(cardiacTime_);
+}
+
+std::string CardiacScene::phaseResidency() const { return hwrc_->GetPhaseResidency(); }
+
+void CardiacScene::showVtkPhase(std::size_t k) {
   if (k == shown_) return;
   shown_ = k;
-  if (mapper_ == SceneMapper::Hwrc) hwrc_->SetInputData(phases_[k]);
   if (mapper_ == SceneMapper::VtkGpu) vtkGpu_->SetInputData(phases_[k]);
 }
 
@@ -162,7 +197,6 @@ void CardiacScene::setMapper(SceneMapper mapper) {
   if (mapper == SceneMapper::Hwrc && !hwrcProblem_.empty()) mapper = SceneMapper::Softrc;
   mapper_ = mapper;
   if (mapper == SceneMapper::Hwrc) {
-    hwrc_->SetInputData(phases_[shown_]);
     volume_->SetMapper(hwrc_);
   } else if (mapper == SceneMapper::VtkGpu) {
     vtkGpu_->SetInputData(phases_[shown_]);

@@ -41,6 +41,11 @@ class CardiacScene {
   // Throws std::invalid_argument when the series has no phases.
   explicit CardiacScene(const PhaseSeries& series, const TransferFunction& transferFunction =
                                                        TransferFunction::preset("cardiac"));
+  // The same without a copy of the voxels: HWRC shares the series (paper 3.7: every phase
+  // resident on the GPU once, bound per frame).
+  explicit CardiacScene(
+      std::shared_ptr<const PhaseSeries> series,
+      const TransferFunction& transferFunction = TransferFunction::preset("cardiac"));
   ~CardiacScene();
   CardiacScene(const CardiacScene&) = delete;
   CardiacScene& operator=(const CardiacScene&) = delete;
@@ -51,9 +56,23 @@ class CardiacScene {
   double phasePercent(std::size_t k) const { return phasePercent_.at(k); }
   double rrIntervalMs() const { return rrIntervalMs_; }
 
-  // Makes phase k the one shown; throws std::out_of_range past the last phase.
+  // Makes phase k the one shown; throws std::out_of_range past the last phase. HWRC binds the
+  // phase's resident texture (no upload); vtk-gpu swaps its input.
   void showPhase(std::size_t k);
+  // The phase vtk-gpu and SOFTRC draw (the nearer one during showCardiacTime).
   std::size_t shownPhase() const { return shown_; }
+  // Cardiac time as a fraction of R-R (wrapped into [0, 1)). With temporal interpolation HWRC
+  // blends the two bracketing phases (SetCardiacTime); vtk-gpu and SOFTRC show the nearer
+  // phase. Without it every renderer shows the last phase at or before the time, as
+  // CineClock::phaseIndex does.
+  void showCardiacTime(double fraction);
+  // R-R fraction now shown: the phase's own position after showPhase.
+  double cardiacTime() const { return cardiacTime_; }
+  // Blend phases at cardiac times between them (default on); re-shows the current time.
+  void setTemporalInterpolation(bool interpolate);
+  bool temporalInterpolation() const { return interpolate_; }
+  // HWRC's phase residency, e.g. "all 10 phases resident (budget: ...)".
+  std::string phaseResidency() const;
 
   // Which renderer draws the volume (HWRC by default). Once HWRC has been found unusable
   // (hwrcProblem() non-empty), asking for it gives SOFTRC.
@@ -99,15 +118,20 @@ class CardiacScene {
  private:
   static void onRenderStart(vtkObject* caller, unsigned long event, void* scene, void* data);
   void locateHeart(const PhaseSeries& series);
+  void showVtkPhase(std::size_t k);
   void applyCropping();
   void forgetSoftrc();
   const SoftwareRaycaster& softrcOf(std::size_t k);
   void updateSoftrc();
 
+  std::shared_ptr<const PhaseSeries> series_;  // HWRC's resident phases
   std::vector<vtkSmartPointer<vtkImageData>> phases_;
   std::vector<double> phasePercent_;
-  double rrIntervalMs_;
+  double rrIntervalMs_ = 0.0;
   std::size_t shown_ = 0;
+  double cardiacTime_ = 0.0;
+  bool showingTime_ = false;  // the last call was showCardiacTime
+  bool interpolate_ = true;
   std::array<double, 6> heartBounds_{};
   std::array<int, 6> heartCropIndex_{};  // voxel index box (ilo, ihi, jlo, jhi, klo, khi)
   bool cropToHeart_ = false;

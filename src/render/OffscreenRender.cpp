@@ -102,8 +102,10 @@ RgbaImage readWindow(vtkRenderWindow* window, int w, int h) {
 RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
                            const RenderRequest& request, vtkVolumeMapper* mapper,
                            bool floatTarget) {
+  // A mapper drawing a phase series already has its placeholder input.
+  const auto* ours = vtkCardiacRaycastMapper::SafeDownCast(mapper);
   const auto image = toVtkImage(volume);
-  mapper->SetInputData(image);
+  if (!ours || !ours->HasPhaseSeries()) mapper->SetInputData(image);
   switch (request.blend) {
     case BlendMode::Mip:
       mapper->SetBlendModeToMaximumIntensity();
@@ -140,7 +142,7 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
     window->WaitForCompletion();
   };
   render();
-  if (auto* ours = vtkCardiacRaycastMapper::SafeDownCast(mapper))
+  if (ours)
     if (!ours->GetLastError().empty())
       throw std::runtime_error("hwrc cannot render on this GL: " + ours->GetLastError());
   RenderResult result;
@@ -151,14 +153,29 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
   return result;
 }
 
-RenderResult renderHwrc(const Volume& volume, const TransferFunction& tf,
-                        const RenderRequest& request) {
-  vtkNew<vtkCardiacRaycastMapper> mapper;
+void configureHwrc(vtkCardiacRaycastMapper* mapper, const TransferFunction& tf,
+                   const RenderRequest& request) {
   mapper->SetTransferFunction(tf);
   mapper->SetSampleStep(request.step);
   mapper->SetEarlyRayTermination(request.earlyTermination);
   mapper->SetJitter(request.jitter);
+}
+
+RenderResult renderHwrc(const Volume& volume, const TransferFunction& tf,
+                        const RenderRequest& request) {
+  vtkNew<vtkCardiacRaycastMapper> mapper;
+  configureHwrc(mapper, tf, request);
   return renderWithVtk(volume, tf, request, mapper, true);
+}
+
+// Paper 3.7: every phase resident, the two bracketing the cardiac time blended per sample.
+RenderResult renderHwrcAtTime(const PhaseSeries& series, const TransferFunction& tf,
+                              const RenderRequest& request) {
+  vtkNew<vtkCardiacRaycastMapper> mapper;
+  configureHwrc(mapper, tf, request);
+  mapper->SetPhaseSeries(series);
+  mapper->SetCardiacTime(*request.cardiacTime);
+  return renderWithVtk(series.phase(0).volume, tf, request, mapper, true);
 }
 
 double stepMm(const Volume& volume, const RenderRequest& request) {
@@ -235,6 +252,22 @@ RenderResult renderTimed(const Volume& volume, const TransferFunction& tf,
   }
   validate(request);
   return it->second(volume, tf, request);
+}
+
+std::size_t nearerPhase(const PhaseSeries& series, double fraction) {
+  const PhaseSeries::Bracket b = series.bracket(fraction - std::floor(fraction));
+  return b.weight >= 0.5 ? b.second : b.first;
+}
+
+RenderResult renderSeries(const PhaseSeries& series, std::size_t phase, const TransferFunction& tf,
+                          const RenderRequest& request) {
+  if (!request.cardiacTime) return renderTimed(series.phase(phase).volume, tf, request);
+  if (!std::isfinite(*request.cardiacTime))
+    throw std::invalid_argument("render: cardiac time is not a number");
+  if (request.mapper != "hwrc")
+    return renderTimed(series.phase(nearerPhase(series, *request.cardiacTime)).volume, tf, request);
+  validate(request);
+  return renderHwrcAtTime(series, tf, request);
 }
 
 RgbaImage renderImage(const Volume& volume, const TransferFunction& tf,

@@ -4,9 +4,11 @@
 // time: the `render` command, the cross-validation tests and the benchmark all go through here.
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/PhaseSeries.h"
 #include "core/RaycastDefaults.h"
 #include "core/RgbaImage.h"
 #include "core/TransferFunction.h"
@@ -26,6 +28,9 @@ struct RenderRequest {
   double earlyTermination = kDefaultEarlyTermination;
   bool jitter = true;
   int repeats = 1;  // timed renders; the reported time is their median
+  // Cardiac time as a fraction of R-R for renderSeries (instead of its phase): hwrc blends the
+  // bracketing phases (SetPhaseSeries + SetCardiacTime), the others draw the nearer phase.
+  std::optional<double> cardiacTime;
 };
 
 struct RenderResult {
@@ -44,6 +49,12 @@ std::vector<std::string> mapperNames();
 // Throws std::invalid_argument for an unknown mapper or bad request values.
 RenderResult renderTimed(const Volume& volume, const TransferFunction& tf,
                          const RenderRequest& request);
+// Phase `phase` of the series, or request.cardiacTime when set (see there). Throws
+// std::out_of_range for a phase past the last, std::invalid_argument as renderTimed.
+RenderResult renderSeries(const PhaseSeries& series, std::size_t phase, const TransferFunction& tf,
+                          const RenderRequest& request);
+// The phase nearest to R-R fraction `fraction` (wrapping), what non-hwrc mappers draw for it.
+std::size_t nearerPhase(const PhaseSeries& series, double fraction);
 RgbaImage renderImage(const Volume& volume, const TransferFunction& tf,
                       const RenderRequest& request);
 

@@ -19,6 +19,7 @@
 #include "core/PhaseSeries.h"
 #include "render/CardiacScene.h"
 #include "render/SharedXDisplay.h"
+#include "render/vtkCardiacRaycastMapper.h"
 
 namespace cardio {
 namespace {
@@ -281,6 +282,122 @@ TEST(CardiacScene, RejectsEmptySeriesAndBadPhase) {
   EXPECT_EQ(scene.phaseCount(), 2u);
   EXPECT_DOUBLE_EQ(scene.phasePercent(1), 40.0);
   EXPECT_THROW(scene.showPhase(2), std::out_of_range);
+}
+
+// One offscreen window kept over several frames (one GL context: HWRC's phase textures stay).
+struct SceneWindow {
+  CardiacScene& scene;
+  vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
+
+  SceneWindow(CardiacScene& s, int size) : scene(s) {
+    attachSharedXDisplay(window);
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(size, size);
+    window->AddRenderer(scene.renderer());
+  }
+  ~SceneWindow() { window->RemoveRenderer(scene.renderer()); }
+
+  std::vector<unsigned char> rgb() {
+    window->Render();
+    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkUnsignedCharArray* bytes =
+        vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+    return {bytes->GetPointer(0), bytes->GetPointer(0) + bytes->GetNumberOfValues()};
+  }
+};
+
+// Three phases of the ball (radius 13, 6, 9.5 mm at 0, 40, 70 % R-R).
+PhaseSeries threeBalls() {
+  PhaseSeries two = ballSeries();
+  PhaseSeries series(800.0);
+  series.add(two.phase(0).volume, 0.0);
+  series.add(two.phase(1).volume, 40.0);
+  Volume v(two.geometry());
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const Vec3 w = two.geometry().voxelToWorld({double(i), double(j), double(k)});
+        if (std::hypot(w[0], w[1], w[2]) < 9.5) v.at(i, j, k) = 400;
+      }
+  series.add(std::move(v), 70.0);
+  return series;
+}
+
+TEST(CardiacScene, HwrcSwitchesPhasesWithoutUploading) {
+  CardiacScene scene(threeBalls());
+  SceneWindow view(scene, 64);
+  auto* hwrc = vtkCardiacRaycastMapper::SafeDownCast(scene.volume()->GetMapper());
+  ASSERT_NE(hwrc, nullptr);
+  const auto first = view.rgb();
+  EXPECT_EQ(hwrc->GetVolumeUploadCount(), 3);  // every phase once
+  for (std::size_t k : {1, 2, 0, 2, 1, 0}) {
+    scene.showPhase(k);
+    view.rgb();
+  }
+  for (double t : {0.2, 0.55, 0.9}) {
+    scene.showCardiacTime(t);
+    view.rgb();
+  }
+  EXPECT_EQ(hwrc->GetVolumeUploadCount(), 3);
+  scene.showPhase(0);
+  EXPECT_EQ(view.rgb(), first);
+  EXPECT_NE(scene.phaseResidency().find("all 3 phases resident"), std::string::npos)
+      << scene.phaseResidency();
+}
+
+TEST(CardiacScene, HwrcCardiacTimeBlendsBetweenPhases) {
+  CardiacScene scene(ballSeries());
+  scene.setJitter(false);
+  SceneWindow view(scene, 96);
+  scene.showPhase(0);
+  const auto diastole = view.rgb();
+  scene.showPhase(1);
+  const auto systole = view.rgb();
+  // At a phase's own R-R position the blend is that phase alone.
+  scene.showCardiacTime(0.4);
+  const double atSystole = rmse255(view.rgb(), systole);
+  scene.showCardiacTime(0.0);
+  const double atDiastole = rmse255(view.rgb(), diastole);
+  std::cout << "rmse (0..255) showCardiacTime vs showPhase: " << atSystole << ", " << atDiastole
+            << "\n";
+  EXPECT_LT(atSystole, 0.01);
+  EXPECT_LT(atDiastole, 0.01);
+  // Halfway (20 % R-R) the ball shell between 6 and 13 mm is at 200 HU: unlike either phase.
+  scene.showCardiacTime(0.2);
+  const auto halfway = view.rgb();
+  std::cout << "rmse (0..255) halfway vs diastole, systole: " << rmse255(halfway, diastole) << ", "
+            << rmse255(halfway, systole) << "\n";
+  EXPECT_GT(rmse255(halfway, diastole), 2.0);
+  EXPECT_GT(rmse255(halfway, systole), 2.0);
+  EXPECT_DOUBLE_EQ(scene.cardiacTime(), 0.2);
+  // Without interpolation the time shows the last phase at or before it.
+  scene.setTemporalInterpolation(false);
+  EXPECT_FALSE(scene.temporalInterpolation());
+  EXPECT_LT(rmse255(view.rgb(), diastole), 0.01);
+}
+
+TEST(CardiacScene, OtherMappersShowTheNearerPhaseOfACardiacTime) {
+  CardiacScene scene(ballSeries());  // phases at 0 and 40 % R-R
+  scene.setMapper(SceneMapper::Softrc);
+  scene.showCardiacTime(0.3);
+  EXPECT_EQ(scene.shownPhase(), 1u);
+  scene.showCardiacTime(0.15);
+  EXPECT_EQ(scene.shownPhase(), 0u);
+  scene.showCardiacTime(1.85);  // wraps to 85 %: between 40 % and the next beat's 0 %
+  EXPECT_DOUBLE_EQ(scene.cardiacTime(), 0.85);
+  EXPECT_EQ(scene.shownPhase(), 0u);
+  scene.showCardiacTime(0.35);
+  EXPECT_EQ(scene.shownPhase(), 1u);
+  scene.setTemporalInterpolation(false);  // re-shows 35 %: the phase at or before it
+  EXPECT_EQ(scene.shownPhase(), 0u);
+  scene.setMapper(SceneMapper::VtkGpu);
+  EXPECT_EQ(scene.shownPhase(), 0u);
+  EXPECT_THROW(scene.showCardiacTime(std::nan("")), std::invalid_argument);
 }
 
 }  // namespace
