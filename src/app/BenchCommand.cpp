@@ -11,6 +11,7 @@
 #include "ArgParser.h"
 #include "Command.h"
 #include "render/BenchmarkPlot.h"
+#include "render/CineBenchmark.h"
 #include "render/RaycastBenchmark.h"
 
 namespace cardio {
@@ -27,7 +28,10 @@ const char* kUsage =
     "each image against the converged reference and prints ms, fps, RMSE, max and PSNR\n"
     "(0..255 scale), then per data set each mapper's fastest setting with RMSE <= 1/255 and\n"
     "the fps ratios hwrc/vtk-gpu and softrc/vtk-cpu at that matched error. --from re-reads\n"
-    "the records of an earlier --json run (summary and plot without re-measuring).\n";
+    "the records of an earlier --json run (summary and plot without re-measuring).\n"
+    "--suite 4d [--size WxH] [--frames N] [--large] [--datasets name=INPUT;...]: static (one\n"
+    "phase) against dynamic (a new phase per frame) fps over the same orbit, for hwrc resident\n"
+    "and streaming and VTK's input swap and per-phase visibility (paper Fig. 13).\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -156,16 +160,100 @@ void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<s
   }
 }
 
+void applyCineOverrides(const ArgParser& args, CineSuiteConfig& c) {
+  if (auto size = args.value("size")) {
+    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
+      throw UsageError("--size expects WxH, e.g. 800x800, got '" + *size + "'");
+  }
+  c.frames = args.integer("frames", c.frames);
+  if (c.frames < 1) throw UsageError("--frames must be >= 1");
+  if (auto d = args.value("datasets")) {
+    c.datasets.clear();
+    for (const auto& item : splitList(*d, ';')) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) throw UsageError("--datasets expects name=INPUT;...");
+      c.datasets.push_back({item.substr(0, eq), item.substr(eq + 1)});
+    }
+  }
+}
+
+nlohmann::json cineJson(const CineRecord& r) {
+  return {{"suite", "4d"},
+          {"dataset", r.dataset},
+          {"mapper", r.mapper},
+          {"mode", r.mode},
+          {"phases", r.phases},
+          {"width", r.width},
+          {"height", r.height},
+          {"frames", r.frames},
+          {"fps", r.fps()},
+          {"ms", r.ms},
+          {"ms_upload", r.msUpload},
+          {"uploads", r.uploads},
+          {"uploads_total", r.uploadsTotal},
+          {"gpu_bytes", r.gpuBytes},
+          {"residency", r.residency}};
+}
+
+nlohmann::json cineSummaryJson(const CineSummary& s) {
+  return {{"suite", "4d"},
+          {"dataset", s.dataset},
+          {"summary", true},
+          {"ratio_dynamic_vs_static_hwrc", s.dynamicVsStaticHwrc},
+          {"ratio_hwrc_vs_vtk_swap_dynamic", s.hwrcVsVtkSwapDynamic},
+          {"ratio_dynamic_vs_static_streaming", s.dynamicVsStaticStreaming}};
+}
+
+void printCineRow(const CineRecord& r) {
+  std::printf("%-12s %-15s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f\n", r.dataset.c_str(),
+              r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(), r.msUpload, r.uploads,
+              r.gpuBytes / 1048576.0);
+  std::fflush(stdout);
+}
+
+void printCineSummary(const CineSummary& s) {
+  std::printf(
+      "\n%s: dynamic/static hwrc %.2fx, hwrc/vtk-swap dynamic %.2fx, "
+      "dynamic/static streaming %.2fx\n",
+      s.dataset.c_str(), s.dynamicVsStaticHwrc, s.hwrcVsVtkSwapDynamic, s.dynamicVsStaticStreaming);
+}
+
+int runCineBench(const ArgParser& args, bool json) {
+  CineSuiteConfig config = CineSuiteConfig::standard(args.has("large"));
+  applyCineOverrides(args, config);
+  if (!json)
+    std::printf("%-12s %-15s %-8s %6s %9s %8s %9s %7s %10s\n", "dataset", "mapper", "mode",
+                "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB");
+  const auto records = runCineSuite(
+      config,
+      [&](const CineRecord& r) {
+        if (json)
+          std::cout << cineJson(r).dump() << std::endl;
+        else
+          printCineRow(r);
+      },
+      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  for (const auto& d : config.datasets) {
+    const auto s = summarizeCine(records, d.name);
+    if (json)
+      std::cout << cineSummaryJson(s).dump() << std::endl;
+    else
+      printCineSummary(s);
+  }
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head", "from"},
-                       {"json"});
+                        "datasets", "head", "from", "frames"},
+                       {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
   }
   const bool json = args.has("json");
+  if (args.value("suite", "") == "4d") return runCineBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -188,7 +276,7 @@ int runBench(const std::vector<std::string>& argv) {
     else if (suite == "raycast")
       config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
     else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick)");
+      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
@@ -210,4 +298,5 @@ int runBench(const std::vector<std::string>& argv) {
 }  // namespace
 }  // namespace cardio
 
-CARDIO4D_COMMAND("bench", "speed against error of every mapper (raycast, quick)", cardio::runBench);
+CARDIO4D_COMMAND("bench", "speed against error of every mapper (raycast, quick); 4D cine fps (4d)",
+                 cardio::runBench);

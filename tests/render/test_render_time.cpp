@@ -11,11 +11,18 @@
 #include <string>
 
 #include "io/SeriesLoader.h"
+#include "support/TempDir.h"
 
 namespace cardio {
 namespace {
 
 const std::string kInput = "phantom:size=40,phases=4";
+
+// ctest runs these tests as parallel processes: each gets a folder of its own.
+std::string scratch(const std::string& name) {
+  static const TempDir dir("render_time");
+  return dir.file(name);
+}
 
 struct CliRun {
   int status;
@@ -23,7 +30,7 @@ struct CliRun {
 };
 
 CliRun runCli(const std::string& args) {
-  const std::string log = testing::TempDir() + "cardio4d_render_time.log";
+  const std::string log = scratch("cardio4d_render_time.log");
   const int raw = std::system(
       (std::string(CARDIO4D_BINARY) + " " + args + " >" + log + " 2>" + log + ".err").c_str());
   std::stringstream text;
@@ -32,7 +39,7 @@ CliRun runCli(const std::string& args) {
 }
 
 std::string render(const std::string& mapper, const std::string& when, const std::string& name) {
-  const std::string out = testing::TempDir() + name;
+  const std::string out = scratch(name);
   const CliRun r = runCli("render " + kInput + " --mapper " + mapper + " --size 96x96 " + when +
                           " --out " + out);
   EXPECT_EQ(r.status, 0) << r.out;
@@ -71,7 +78,7 @@ TEST(RenderTime, HwrcAtAPhasesOwnTimeIsThatPhase) {
 TEST(RenderTime, OtherMappersRenderTheNearerPhaseAndSaySo) {
   const double t2 = std::stod(timeOf(2)), t3 = std::stod(timeOf(3));
   const std::string nearer = std::to_string(0.8 * t2 + 0.2 * t3);
-  const std::string out = testing::TempDir() + "softrc_time.exr";
+  const std::string out = scratch("softrc_time.exr");
   const CliRun r = runCli("render " + kInput + " --size 96x96 --time " + nearer + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("nearer phase 2"), std::string::npos) << r.out;
@@ -79,7 +86,7 @@ TEST(RenderTime, OtherMappersRenderTheNearerPhaseAndSaySo) {
 }
 
 TEST(RenderTime, RejectsPhaseWithTimeAndTimesOutsideTheBeat) {
-  const std::string out = " --out " + testing::TempDir() + "x.exr";
+  const std::string out = " --out " + scratch("x.exr");
   EXPECT_EQ(runCli("render " + kInput + " --phase 1 --time 0.5" + out).status, 2);
   EXPECT_EQ(runCli("render " + kInput + " --time 1.0" + out).status, 2);
   EXPECT_EQ(runCli("render " + kInput + " --time -0.1" + out).status, 2);

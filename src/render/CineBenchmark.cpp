@@ -1,0 +1,278 @@
+#include "render/CineBenchmark.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include <vtkCamera.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include "core/PhaseSeries.h"
+#include "io/SeriesLoader.h"
+#include "io/VtkImageConversion.h"
+#include "render/CameraSetup.h"
+#include "render/SharedXDisplay.h"
+#include "render/VtkVolumeProperty.h"
+#include "render/vtkCardiacRaycastMapper.h"
+
+namespace cardio {
+
+CineSuiteConfig CineSuiteConfig::standard(bool large) {
+  CineSuiteConfig c;
+  c.datasets = {{"phantom10", "phantom:phases=10"}, {"phantom20", "phantom:phases=20"}};
+  if (large) c.datasets.push_back({"phantom512", "phantom:dims=512x512x256,phases=10"});
+  return c;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What one run needs to know of its data set.
+struct CineData {
+  std::string name;
+  std::shared_ptr<const PhaseSeries> series;
+  std::vector<vtkSmartPointer<vtkImageData>> images;  // one per phase, for VTK's mapper
+  TransferFunction tf;
+  std::size_t phaseBytes = 0;
+  int phases() const { return static_cast<int>(series->size()); }
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One off-screen window per run, so no run inherits another's GPU state.
+struct CineWindow {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+
+  explicit CineWindow(const CineSuiteConfig& config) {
+    attachSharedXDisplay(window);
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(config.width, config.height);
+    renderer->SetBackground(0, 0, 0);
+    window->AddRenderer(renderer);
+  }
+};
+
+// Renders the warm-up frames, then the timed orbit; `showFrame(f, timed)` picks what frame f
+// (counted from the first warm-up frame) shows. Returns the median ms of the timed frames.
+double timeOrbit(CineWindow& w, const CineSuiteConfig& config, const VolumeGeometry& geometry,
+                 const std::function<void(int, bool)>& showFrame) {
+  std::vector<double> ms;
+  for (int f = 0; f < config.warmup + config.frames; ++f) {
+    const bool timed = f >= config.warmup;
+    const auto start = Clock::now();
+    showFrame(f, timed);
+    ViewSpec view;
+    view.azimuth = 30.0 + 360.0 * (f - config.warmup) / config.frames;
+    setupCamera(w.renderer->GetActiveCamera(), geometry, view);
+    w.window->Render();
+    w.window->WaitForCompletion();
+    if (timed)
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  return median(ms);
+}
+
+CineRecord baseRecord(const CineData& data, const CineSuiteConfig& config, const char* mapper,
+                      bool dynamic) {
+  CineRecord r;
+  r.dataset = data.name;
+  r.mapper = mapper;
+  r.mode = dynamic ? "dynamic" : "static";
+  r.phases = data.phases();
+  r.width = config.width;
+  r.height = config.height;
+  r.frames = config.frames;
+  return r;
+}
+
+// HWRC with every phase resident (budget 0: ask the GPU) or a forced streaming ring.
+CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, std::size_t budget,
+                   bool dynamic) {
+  CineWindow w(config);
+  vtkNew<vtkCardiacRaycastMapper> mapper;
+  mapper->SetTransferFunction(data.tf);
+  mapper->SetSampleStep(config.step);
+  mapper->SetJitter(false);  // as VTK's mapper below (UseJittering off)
+  mapper->SetTemporalInterpolation(false);
+  mapper->SetPhaseMemoryBudget(budget);
+  mapper->SetPhaseSeries(data.series);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(makeVolumeProperty(data.tf));
+  w.renderer->AddVolume(volume);
+  int uploadsBefore = 0;
+  bool counting = false;
+  CineRecord r = baseRecord(data, config, budget ? "hwrc-streaming" : "hwrc", dynamic);
+  r.ms = timeOrbit(w, config, data.series->geometry(), [&](int f, bool timed) {
+    if (timed && !counting) {
+      uploadsBefore = mapper->GetVolumeUploadCount();
+      counting = true;
+    }
+    mapper->SetPhase(dynamic ? f % data.phases() : 0);
+  });
+  if (!mapper->GetLastError().empty())
+    throw std::runtime_error("bench 4d: hwrc cannot render on this GL: " + mapper->GetLastError());
+  r.uploadsTotal = mapper->GetVolumeUploadCount();
+  r.uploads = r.uploadsTotal - uploadsBefore;
+  r.gpuBytes = mapper->GetPhaseTextureBytes();
+  r.residency = mapper->GetPhaseResidency();
+  return r;
+}
+
+void configureVtkMapper(vtkGPUVolumeRayCastMapper* mapper, const CineData& data,
+                        const CineSuiteConfig& config) {
+  const Vec3& s = data.series->geometry().spacing;
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetLockSampleDistanceToInputSpacing(0);
+  mapper->SetSampleDistance(config.step * std::min({s[0], s[1], s[2]}));
+  mapper->SetUseJittering(0);
+  mapper->SetBlendModeToComposite();
+}
+
+// How VTK users animate 4D: one mapper whose input is swapped to the phase shown.
+CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool dynamic) {
+  CineWindow w(config);
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  configureVtkMapper(mapper, data, config);
+  mapper->SetInputData(data.images[0]);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(makeVolumeProperty(data.tf));
+  w.renderer->AddVolume(volume);
+  CineRecord r = baseRecord(data, config, "vtk-swap", dynamic);
+  r.ms = timeOrbit(w, config, data.series->geometry(), [&](int f, bool timed) {
+    vtkImageData* image = data.images[dynamic ? f % data.phases() : 0];
+    if (mapper->GetInput() == image) return;
+    mapper->SetInputData(image);
+    if (timed) ++r.uploads;
+  });
+  r.uploadsTotal = r.uploads;
+  r.gpuBytes = data.phaseBytes;
+  return r;
+}
+
+// The other VTK way: a mapper and volume per phase, only the phase shown visible. Every phase is
+// drawn once before the orbit so that all of them are on the GPU when it is timed.
+CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config) {
+  CineWindow w(config);
+  std::vector<vtkSmartPointer<vtkVolume>> volumes;
+  for (const auto& image : data.images) {
+    vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+    configureVtkMapper(mapper, data, config);
+    mapper->SetInputData(image);
+    auto volume = vtkSmartPointer<vtkVolume>::New();
+    volume->SetMapper(mapper);
+    volume->SetProperty(makeVolumeProperty(data.tf));
+    w.renderer->AddVolume(volume);
+    volumes.push_back(volume);
+  }
+  auto show = [&](int k) {
+    for (int i = 0; i < data.phases(); ++i) volumes[i]->SetVisibility(i == k);
+  };
+  setupCamera(w.renderer->GetActiveCamera(), data.series->geometry(), ViewSpec{});
+  for (int k = 0; k < data.phases(); ++k) {
+    show(k);
+    w.window->Render();
+  }
+  CineRecord r = baseRecord(data, config, "vtk-visibility", true);
+  r.ms =
+      timeOrbit(w, config, data.series->geometry(), [&](int f, bool) { show(f % data.phases()); });
+  r.uploadsTotal = data.phases();
+  r.gpuBytes = data.phaseBytes * data.phases();
+  return r;
+}
+
+CineData loadCineData(const BenchmarkDataset& dataset, const std::string& preset) {
+  CineData data;
+  data.name = dataset.name;
+  data.tf = TransferFunction::preset(preset);
+  data.series = std::make_shared<const PhaseSeries>(loadSeries(dataset.input));
+  if (data.series->empty())
+    throw std::invalid_argument("bench 4d: " + dataset.input + " has no phases");
+  for (std::size_t k = 0; k < data.series->size(); ++k)
+    data.images.push_back(toVtkImage(data.series->phase(k).volume));
+  const auto& d = data.series->geometry().dimensions;
+  data.phaseBytes = sizeof(int16_t) * d[0] * d[1] * static_cast<std::size_t>(d[2]);
+  return data;
+}
+
+void validate(const CineSuiteConfig& c) {
+  if (c.width < 8 || c.height < 8 || c.width > 8192 || c.height > 8192)
+    throw std::invalid_argument("bench 4d: bad window size " + std::to_string(c.width) + "x" +
+                                std::to_string(c.height));
+  if (c.frames < 1 || c.warmup < 0)
+    throw std::invalid_argument("bench 4d: frames must be >= 1 and warm-up frames >= 0");
+  if (!(c.step > 0)) throw std::invalid_argument("bench 4d: step must be positive");
+}
+
+}  // namespace
+
+std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
+                                     const std::function<void(const CineRecord&)>& onRecord,
+                                     const std::function<void(const std::string&)>& progress) {
+  validate(config);
+  std::vector<CineRecord> records;
+  auto keep = [&](CineRecord r) {
+    onRecord(r);
+    records.push_back(std::move(r));
+  };
+  for (const auto& dataset : config.datasets) {
+    progress("loading " + dataset.name + " (" + dataset.input + ")");
+    const CineData data = loadCineData(dataset, config.preset);
+    // Dynamic rows carry their upload cost: the same mapper's dynamic ms minus its static ms.
+    auto pair = [&](const std::function<CineRecord(bool)>& run, const std::string& what) {
+      progress(data.name + ": " + what + " static");
+      CineRecord still = run(false);
+      keep(still);
+      progress(data.name + ": " + what + " dynamic");
+      CineRecord moving = run(true);
+      moving.msUpload = std::max(0.0, moving.ms - still.ms);
+      keep(moving);
+      return still.ms;
+    };
+    pair([&](bool dyn) { return runHwrc(data, config, 0, dyn); }, "hwrc");
+    // A ring of 3 phases forces streaming (one upload per new phase).
+    pair([&](bool dyn) { return runHwrc(data, config, 3 * data.phaseBytes, dyn); },
+         "hwrc-streaming");
+    const double swapStaticMs =
+        pair([&](bool dyn) { return runVtkSwap(data, config, dyn); }, "vtk-swap");
+    progress(data.name + ": vtk-visibility dynamic");
+    CineRecord visible = runVtkVisibility(data, config);
+    visible.msUpload = std::max(0.0, visible.ms - swapStaticMs);
+    keep(visible);
+  }
+  return records;
+}
+
+CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::string& dataset) {
+  auto fps = [&](const std::string& mapper, const std::string& mode) {
+    for (const auto& r : records)
+      if (r.dataset == dataset && r.mapper == mapper && r.mode == mode) return r.fps();
+    return 0.0;
+  };
+  auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  CineSummary s;
+  s.dataset = dataset;
+  s.dynamicVsStaticHwrc = ratio(fps("hwrc", "dynamic"), fps("hwrc", "static"));
+  s.hwrcVsVtkSwapDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-swap", "dynamic"));
+  s.dynamicVsStaticStreaming =
+      ratio(fps("hwrc-streaming", "dynamic"), fps("hwrc-streaming", "static"));
+  return s;
+}
+
+}  // namespace cardio

@@ -1,0 +1,61 @@
+#pragma once
+// `bench --suite 4d`: the paper's Fig. 13 experiment (3.7). Static fps renders one phase over a
+// camera orbit; dynamic fps shows a new phase every frame of the same orbit, so the difference
+// is what changing the volume costs: nothing for HWRC's resident phase textures (dynamic texture
+// binding), one upload per frame for its streaming ring and for VTK's input swap.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "render/RaycastBenchmark.h"
+
+namespace cardio {
+
+struct CineSuiteConfig {
+  std::vector<BenchmarkDataset> datasets;
+  std::string preset = "cardiac";
+  int width = 400, height = 400;
+  int frames = 40;  // timed orbit frames, azimuth stepping 360/frames degrees
+  int warmup = 3;   // untimed frames before them
+  double step = 0.5;
+
+  // phantom (default size) with 10 and 20 phases; `large` adds 512x512x256 with 10 phases.
+  static CineSuiteConfig standard(bool large);
+};
+
+// One mapper in one mode over the orbit.
+struct CineRecord {
+  std::string dataset;
+  std::string mapper;  // hwrc, hwrc-streaming, vtk-swap, vtk-visibility
+  std::string mode;    // static (phase 0 every frame) or dynamic (phase frame % N)
+  int phases = 0;
+  int width = 0, height = 0, frames = 0;
+  double ms = 0;         // median wall time per frame
+  double msUpload = 0;   // dynamic ms minus the same mapper's static ms (0 for static rows)
+  int uploads = 0;       // during the timed frames: hwrc 3D texture uploads, vtk-swap input swaps
+  int uploadsTotal = 0;  // hwrc: GetVolumeUploadCount() after the run; vtk: uploads
+  std::size_t gpuBytes = 0;  // hwrc: GetPhaseTextureBytes(); vtk: bytes of the images it holds
+  std::string residency;     // hwrc: GetPhaseResidency()
+
+  double fps() const { return ms > 0 ? 1000.0 / ms : 0.0; }
+};
+
+// Per data set: the three ratios of the issue (fps over fps), 0 when a row is missing.
+struct CineSummary {
+  std::string dataset;
+  double dynamicVsStaticHwrc = 0;
+  double hwrcVsVtkSwapDynamic = 0;
+  double dynamicVsStaticStreaming = 0;
+};
+
+// Runs every mapper and mode on every data set; `onRecord` sees each record as it is measured.
+// Throws std::invalid_argument for a bad size, frame count or preset, and what loadSeries throws
+// for a bad input.
+std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
+                                     const std::function<void(const CineRecord&)>& onRecord,
+                                     const std::function<void(const std::string&)>& progress);
+
+CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::string& dataset);
+
+}  // namespace cardio

@@ -1,0 +1,166 @@
+// The 4d suite (paper 3.7, Fig. 13): every row is there, the upload counts show what each way of
+// animating 4D costs, and a dynamic HWRC frame of phase k is the image of phase k.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include "core/PhaseSeries.h"
+#include "io/SeriesLoader.h"
+#include "io/VtkImageConversion.h"
+#include "render/CameraSetup.h"
+#include "render/CineBenchmark.h"
+#include "render/SharedXDisplay.h"
+#include "render/VtkVolumeProperty.h"
+#include "render/vtkCardiacRaycastMapper.h"
+
+namespace cardio {
+namespace {
+
+constexpr char kTiny[] = "phantom:size=32,phases=4";
+
+CineSuiteConfig tinyConfig() {
+  CineSuiteConfig c;
+  c.datasets = {{"tiny", kTiny}};
+  c.width = c.height = 64;
+  c.frames = 6;
+  return c;
+}
+
+const CineRecord& row(const std::vector<CineRecord>& rs, const std::string& mapper,
+                      const std::string& mode) {
+  for (const auto& r : rs)
+    if (r.mapper == mapper && r.mode == mode) return r;
+  throw std::runtime_error("no row " + mapper + " " + mode);
+}
+
+TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
+  const auto config = tinyConfig();
+  int seen = 0;
+  const auto rs = runCineSuite(
+      config, [&](const CineRecord&) { ++seen; }, [](const std::string&) {});
+  ASSERT_EQ(rs.size(), 7u);
+  EXPECT_EQ(seen, 7);
+  const auto d = loadSeries(kTiny).geometry().dimensions;
+  const std::size_t phaseBytes = 2u * d[0] * d[1] * d[2];
+  for (const auto& r : rs) {
+    EXPECT_EQ(r.dataset, "tiny");
+    EXPECT_EQ(r.phases, 4);
+    EXPECT_EQ(r.frames, 6);
+    EXPECT_GT(r.fps(), 0.0) << r.mapper << " " << r.mode;
+    EXPECT_GE(r.msUpload, 0.0);
+  }
+  // Resident: the 4 phase textures are uploaded once; a new phase per frame only rebinds.
+  for (const char* mode : {"static", "dynamic"}) {
+    const auto& r = row(rs, "hwrc", mode);
+    EXPECT_EQ(r.uploads, 0) << mode;
+    EXPECT_EQ(r.uploadsTotal, 4) << mode;
+    EXPECT_EQ(r.gpuBytes, 4 * phaseBytes);
+    EXPECT_NE(r.residency.find("resident"), std::string::npos) << r.residency;
+  }
+  // A 3-phase ring streams: one phase shown always stays, a new phase per frame uploads.
+  const auto& ringStill = row(rs, "hwrc-streaming", "static");
+  const auto& ringMoving = row(rs, "hwrc-streaming", "dynamic");
+  EXPECT_EQ(ringStill.uploads, 0);
+  EXPECT_GE(ringMoving.uploads, config.frames / 2);
+  EXPECT_LE(ringMoving.gpuBytes, 3 * phaseBytes);
+  EXPECT_NE(ringMoving.residency.find("streaming"), std::string::npos) << ringMoving.residency;
+  // VTK's input swap changes the input on every frame of a dynamic orbit, never in a static one.
+  EXPECT_EQ(row(rs, "vtk-swap", "static").uploads, 0);
+  EXPECT_EQ(row(rs, "vtk-swap", "dynamic").uploads, config.frames);
+  EXPECT_EQ(row(rs, "vtk-visibility", "dynamic").gpuBytes, 4 * phaseBytes);
+
+  const CineSummary s = summarizeCine(rs, "tiny");
+  EXPECT_GT(s.dynamicVsStaticHwrc, 0.0);
+  EXPECT_GT(s.hwrcVsVtkSwapDynamic, 0.0);
+  EXPECT_GT(s.dynamicVsStaticStreaming, 0.0);
+}
+
+TEST(CineBenchmark, RefusesBadSettings) {
+  auto c = tinyConfig();
+  c.frames = 0;
+  EXPECT_THROW(runCineSuite(
+                   c, [](const CineRecord&) {}, [](const std::string&) {}),
+               std::invalid_argument);
+  c = tinyConfig();
+  c.width = 2;
+  EXPECT_THROW(runCineSuite(
+                   c, [](const CineRecord&) {}, [](const std::string&) {}),
+               std::invalid_argument);
+}
+
+// One 96x96 hwrc frame, 8-bit, as the benchmark draws it (no jitter, no temporal blend).
+struct Frame {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCardiacRaycastMapper> mapper;
+  vtkNew<vtkVolume> volume;
+  static constexpr int kSize = 96;
+
+  Frame(const TransferFunction& tf, const VolumeGeometry& geometry) {
+    attachSharedXDisplay(window);
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(kSize, kSize);
+    window->AddRenderer(renderer);
+    mapper->SetTransferFunction(tf);
+    mapper->SetSampleStep(0.5);
+    mapper->SetJitter(false);
+    mapper->SetTemporalInterpolation(false);
+    volume->SetMapper(mapper);
+    volume->SetProperty(makeVolumeProperty(tf));
+    renderer->AddVolume(volume);
+    setupCamera(renderer->GetActiveCamera(), geometry, ViewSpec{});
+  }
+  std::vector<double> draw() {
+    window->Render();
+    vtkNew<vtkUnsignedCharArray> px;
+    window->GetRGBACharPixelData(0, 0, kSize - 1, kSize - 1, 0, px);
+    std::vector<double> out(px->GetNumberOfValues());
+    for (vtkIdType i = 0; i < px->GetNumberOfValues(); ++i) out[i] = px->GetValue(i);
+    return out;
+  }
+};
+
+double rmse(const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum / a.size());
+}
+
+TEST(CineBenchmark, DynamicFrameOfPhaseKIsTheImageOfPhaseK) {
+  auto series = std::make_shared<const PhaseSeries>(loadSeries("phantom:size=48,phases=4"));
+  const auto tf = TransferFunction::preset("cardiac");
+  Frame cine(tf, series->geometry());
+  cine.mapper->SetPhaseSeries(series);
+  std::vector<std::vector<double>> shown;
+  for (int k : {0, 1, 2, 3, 2}) {
+    cine.mapper->SetPhase(k);
+    shown.push_back(cine.draw());
+  }
+  ASSERT_TRUE(cine.mapper->GetLastError().empty()) << cine.mapper->GetLastError();
+  Frame single(tf, series->geometry());
+  single.mapper->SetInputData(toVtkImage(series->phase(2).volume));
+  const auto phase2 = single.draw();
+  const double after = rmse(shown[4], phase2), first = rmse(shown[2], phase2);
+  const double other = rmse(shown[0], phase2);
+  std::cout << "rmse phase 2 after cycling " << after << ", first time " << first
+            << ", phase 0 vs 2 " << other << " (0..255)\n";
+  EXPECT_LT(after, 0.5);
+  EXPECT_LT(first, 0.5);
+  // The phases differ, so the comparison above could fail.
+  EXPECT_GT(other, 0.5);
+}
+
+}  // namespace
+}  // namespace cardio
