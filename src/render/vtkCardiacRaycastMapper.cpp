@@ -24,6 +24,7 @@
 #include "render/RaycastTransferTables.h"
 #include "render/RaycastUniforms.h"
 #include "render/RaycastVolumeTexture.h"
+#include "render/RenderTarget.h"
 
 vtkStandardNewMacro(vtkCardiacRaycastMapper);
 
@@ -225,23 +226,14 @@ bool vtkCardiacRaycastMapper::PrepareResources(vtkOpenGLRenderWindow* window, vt
 }
 
 void vtkCardiacRaycastMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (!window) {
-    this->Fail("HWRC: needs an OpenGL render window");
+  vtkOpenGLRenderWindow* window = nullptr;
+  const std::string problem = cardio::prepareRenderTarget(renderer, "HWRC", window);
+  if (!problem.empty()) {
+    this->Fail(problem);
     return;
   }
   vtkImageData* image = this->ValidatedInput();
   if (!image) return;
-  window->MakeCurrent();
-  GLint samples = 0;
-  glGetIntegerv(GL_SAMPLES, &samples);
-  if (samples > 0) {
-    // The opaque depth cannot be copied out of a multisampled framebuffer (VTK's default window):
-    // say so instead of drawing a frame without the volume.
-    this->Fail("HWRC needs a single-sampled framebuffer, this one has " + std::to_string(samples) +
-               " samples: call SetMultiSamples(0) on the window");
-    return;
-  }
   if (!this->PrepareResources(window, image)) return;
   this->Draw(renderer, volume, image);
   this->LastError.clear();

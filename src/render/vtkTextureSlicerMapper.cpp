@@ -23,6 +23,7 @@
 #include "render/RaycastTransferTables.h"
 #include "render/RaycastUniforms.h"
 #include "render/RaycastVolumeTexture.h"
+#include "render/RenderTarget.h"
 #include "render/SlicerGeometry.h"
 #include "render/SlicerProgram.h"
 
@@ -93,23 +94,15 @@ bool vtkTextureSlicerMapper::PrepareResources(vtkOpenGLRenderWindow* window, vtk
 }
 
 void vtkTextureSlicerMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (!window) {
-    this->Fail("3DTM: needs an OpenGL render window");
+  this->SliceCount = 0;
+  vtkOpenGLRenderWindow* window = nullptr;
+  const std::string problem = cardio::prepareRenderTarget(renderer, "3DTM", window);
+  if (!problem.empty()) {
+    this->Fail(problem);
     return;
   }
-  this->SliceCount = 0;
   vtkImageData* image = this->ValidatedInput();
   if (!image) return;
-  window->MakeCurrent();
-  GLint samples = 0;
-  glGetIntegerv(GL_SAMPLES, &samples);
-  if (samples > 0) {
-    // The opaque depth cannot be copied out of a multisampled framebuffer.
-    this->Fail("3DTM needs a single-sampled framebuffer, this one has " + std::to_string(samples) +
-               " samples: call SetMultiSamples(0) on the window");
-    return;
-  }
   if (!this->PrepareResources(window, image)) return;
   this->Draw(renderer, volume, image);
   this->LastError.clear();
