@@ -1,11 +1,9 @@
 #include "render/vtkCardiacRaycastMapper.h"
 
-#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
-#include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -33,17 +31,9 @@ vtkCardiacRaycastMapper::vtkCardiacRaycastMapper()
       VolumeTexture(std::make_unique<cardio::RaycastVolumeTexture>()),
       Tables(std::make_unique<cardio::RaycastTransferTables>()),
       EmptySpace(std::make_unique<cardio::RaycastEmptySpace>()),
-      Depth(std::make_unique<cardio::RaycastDepthTexture>()) {
-  this->TransferFunctionTime.Modified();
-}
+      Depth(std::make_unique<cardio::RaycastDepthTexture>()) {}
 
 vtkCardiacRaycastMapper::~vtkCardiacRaycastMapper() = default;
-
-void vtkCardiacRaycastMapper::SetTransferFunction(const cardio::TransferFunction& tf) {
-  this->TransferFunction = tf;
-  this->TransferFunctionTime.Modified();
-  this->Modified();
-}
 
 void vtkCardiacRaycastMapper::SetFragmentShader(const std::string& name) {
   // The old quad helper releases its GL objects itself, making its window current to do so.
@@ -160,29 +150,11 @@ std::string vtkCardiacRaycastMapper::VariantDefines(int blendMode, bool skipEmpt
          std::to_string(shading ? 1 : 0) + "\n" + (twoPhases ? "#define TWO_PHASES 1\n" : "");
 }
 
-void vtkCardiacRaycastMapper::Fail(const std::string& message) {
-  if (message != this->LastError) vtkErrorMacro(<< message);
-  this->LastError = message;
-}
-
 vtkImageData* vtkCardiacRaycastMapper::ValidatedInput() {
-  vtkImageData* image = nullptr;
-  if (this->PhaseTextures) {
-    image = this->PhaseTextures->geometryImage();
-  } else {
-    if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
-    image = vtkImageData::SafeDownCast(this->GetDataSetInput());
-  }
-  if (!image) {
-    this->Fail("HWRC: no vtkImageData input");
-    return nullptr;
-  }
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  if (!this->PhaseTextures &&
-      (!scalars || scalars->GetDataType() != VTK_SHORT || scalars->GetNumberOfComponents() != 1)) {
-    this->Fail("HWRC: the input must hold one VTK_SHORT (int16 HU) component per voxel");
-    return nullptr;
-  }
+  // A phase series carries its voxels in its textures; its input image only has the geometry.
+  vtkImageData* image =
+      this->PhaseTextures ? this->PhaseTextures->geometryImage() : this->Int16Input("HWRC");
+  if (!image) return nullptr;
   const int mode = this->GetBlendMode();
   if (mode != COMPOSITE_BLEND && mode != MAXIMUM_INTENSITY_BLEND &&
       mode != MINIMUM_INTENSITY_BLEND) {
@@ -308,14 +280,7 @@ double* vtkCardiacRaycastMapper::GetBounds() {
     cardio::RaycastGeometry::dataBounds(this->PhaseTextures->geometryImage(), this->Bounds);
     return this->Bounds;
   }
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
-  if (!image) {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
-  cardio::RaycastGeometry::dataBounds(image, this->Bounds);
-  return this->Bounds;
+  return this->Superclass::GetBounds();
 }
 
 void vtkCardiacRaycastMapper::ReleaseGraphicsResources(vtkWindow* window) {
@@ -335,7 +300,6 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "Jitter: " << (this->Jitter ? "on" : "off") << "\n"
      << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "on" : "off") << "\n"
      << indent << "Shading: " << (this->Shading ? "on" : "off") << "\n"
-     << indent << "TransferFunction revision: " << this->TransferFunction.revision() << "\n"
      << indent << "VolumeUploadCount: " << this->GetVolumeUploadCount() << "\n"
      << indent << "TableBuildCount: " << this->GetTableBuildCount() << "\n"
      << indent << "PhaseSeries: "

@@ -24,7 +24,7 @@
 #include <string>
 
 #include "core/RaycastDefaults.h"
-#include "core/TransferFunction.h"
+#include "render/vtkCardiacVolumeMapper.h"
 
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
@@ -40,15 +40,11 @@ class RaycastTransferTables;
 class RaycastVolumeTexture;
 }  // namespace cardio
 
-class vtkCardiacRaycastMapper : public vtkVolumeMapper {
+class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
  public:
   static vtkCardiacRaycastMapper* New();
-  vtkTypeMacro(vtkCardiacRaycastMapper, vtkVolumeMapper);
+  vtkTypeMacro(vtkCardiacRaycastMapper, vtkCardiacVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  // Copied; the tables are rebuilt when its revision() (or its nodes) differ from the last one.
-  void SetTransferFunction(const cardio::TransferFunction& tf);
-  const cardio::TransferFunction& GetTransferFunction() const { return this->TransferFunction; }
 
   // Step in voxels of the smallest spacing (RENDERING.md: stepMm = step * min(spacing)).
   vtkSetClampMacro(SampleStep, double, 1e-6, 1e3);
@@ -77,8 +73,6 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
   // Whether `window`'s GL (3.3 or newer) builds HWRC's program; false means use SOFTRC. It makes
   // the window's context current (initialising the window if needed).
   static bool IsSupported(vtkRenderWindow* window);
-  // Why the last Render() drew nothing ("" after a successful frame).
-  const std::string& GetLastError() const { return this->LastError; }
 
   // The 4D series drawn instead of the input (copied); shows phase 0 until SetCardiacTime or
   // SetPhase. The input becomes an image of the series' geometry without voxels (a vtkVolume
@@ -121,7 +115,7 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
-  // Bounds of the box of voxel centres in data coordinates (the direction matrix applied).
+  // A phase series' box when one is set, else the input's (vtkCardiacVolumeMapper).
   double* GetBounds() override;
   void GetBounds(double bounds[6]) override { vtkVolumeMapper::GetBounds(bounds); }
 
@@ -148,12 +142,8 @@ class vtkCardiacRaycastMapper : public vtkVolumeMapper {
   vtkImageData* ValidatedInput();
   bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image);
   void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image);
-  void Fail(const std::string& message);
 
-  cardio::TransferFunction TransferFunction;
-  vtkTimeStamp TransferFunctionTime;
   vtkTimeStamp TablesTime;
-  std::string LastError;
   std::unique_ptr<cardio::RaycastProgram> Program;
   std::unique_ptr<cardio::RaycastVolumeTexture> VolumeTexture;
   std::unique_ptr<cardio::RaycastTransferTables> Tables;

@@ -1,14 +1,11 @@
 #include "render/vtkTextureSlicerMapper.h"
 
 #include <vtkCamera.h>
-#include <vtkDataArray.h>
 #include <vtkImageData.h>
-#include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
-#include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -33,39 +30,17 @@ vtkTextureSlicerMapper::vtkTextureSlicerMapper()
     : Program(std::make_unique<cardio::SlicerProgram>()),
       VolumeTexture(std::make_unique<cardio::RaycastVolumeTexture>()),
       Tables(std::make_unique<cardio::RaycastTransferTables>()),
-      Depth(std::make_unique<cardio::RaycastDepthTexture>()) {
-  this->TransferFunctionTime.Modified();
-}
+      Depth(std::make_unique<cardio::RaycastDepthTexture>()) {}
 
 vtkTextureSlicerMapper::~vtkTextureSlicerMapper() = default;
-
-void vtkTextureSlicerMapper::SetTransferFunction(const cardio::TransferFunction& tf) {
-  this->TransferFunction = tf;
-  this->TransferFunctionTime.Modified();
-  this->Modified();
-}
 
 int vtkTextureSlicerMapper::GetVolumeUploadCount() const {
   return this->VolumeTexture->uploadCount();
 }
 
-void vtkTextureSlicerMapper::Fail(const std::string& message) {
-  if (message != this->LastError) vtkErrorMacro(<< message);
-  this->LastError = message;
-}
-
 vtkImageData* vtkTextureSlicerMapper::ValidatedInput() {
-  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
-  if (!image) {
-    this->Fail("3DTM: no vtkImageData input");
-    return nullptr;
-  }
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  if (!scalars || scalars->GetDataType() != VTK_SHORT || scalars->GetNumberOfComponents() != 1) {
-    this->Fail("3DTM: the input must hold one VTK_SHORT (int16 HU) component per voxel");
-    return nullptr;
-  }
+  vtkImageData* image = this->Int16Input("3DTM");
+  if (!image) return nullptr;
   if (this->GetBlendMode() != COMPOSITE_BLEND) {
     this->Fail("3DTM: only the composite blend mode is implemented");
     return nullptr;
@@ -198,17 +173,6 @@ void vtkTextureSlicerMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkI
   for (vtkTextureObject* t : textures) t->Deactivate();
 }
 
-double* vtkTextureSlicerMapper::GetBounds() {
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
-  if (!image) {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
-  cardio::RaycastGeometry::dataBounds(image, this->Bounds);
-  return this->Bounds;
-}
-
 void vtkTextureSlicerMapper::ReleaseGraphicsResources(vtkWindow* window) {
   this->Program->release(window);
   this->VolumeTexture->release(window);
@@ -221,7 +185,6 @@ void vtkTextureSlicerMapper::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SliceStep: " << this->SliceStep << " voxels\n"
      << indent << "SliceCount: " << this->SliceCount << "\n"
-     << indent << "TransferFunction revision: " << this->TransferFunction.revision() << "\n"
      << indent << "VolumeUploadCount: " << this->GetVolumeUploadCount() << "\n"
      << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

@@ -11,12 +11,10 @@
 //
 // Input: a vtkImageData of one VTK_SHORT component (HU). Colour and opacity come from the
 // cardio::TransferFunction given to SetTransferFunction; composite blending only.
-#include <vtkVolumeMapper.h>
-
 #include <memory>
 #include <string>
 
-#include "core/TransferFunction.h"
+#include "render/vtkCardiacVolumeMapper.h"
 
 class vtkOpenGLRenderWindow;
 
@@ -27,22 +25,16 @@ class RaycastVolumeTexture;
 class SlicerProgram;
 }  // namespace cardio
 
-class vtkTextureSlicerMapper : public vtkVolumeMapper {
+class vtkTextureSlicerMapper : public vtkCardiacVolumeMapper {
  public:
   static vtkTextureSlicerMapper* New();
-  vtkTypeMacro(vtkTextureSlicerMapper, vtkVolumeMapper);
+  vtkTypeMacro(vtkTextureSlicerMapper, vtkCardiacVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  // Copied; the tables are rebuilt when it changes.
-  void SetTransferFunction(const cardio::TransferFunction& tf);
-  const cardio::TransferFunction& GetTransferFunction() const { return this->TransferFunction; }
 
   // Slice distance in voxels of the smallest spacing (d = SliceStep * min(spacing) mm).
   vtkSetClampMacro(SliceStep, double, 1e-3, 1e3);
   vtkGetMacro(SliceStep, double);
 
-  // Why the last Render() drew nothing ("" after a successful frame).
-  const std::string& GetLastError() const { return this->LastError; }
   // Slices drawn in the last frame.
   int GetSliceCount() const { return this->SliceCount; }
   // 3D texture uploads so far: one per input change, none for camera or TF changes.
@@ -50,9 +42,6 @@ class vtkTextureSlicerMapper : public vtkVolumeMapper {
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
-  // Bounds of the box of voxel centres in data coordinates (the direction matrix applied).
-  double* GetBounds() override;
-  void GetBounds(double bounds[6]) override { vtkVolumeMapper::GetBounds(bounds); }
 
  protected:
   vtkTextureSlicerMapper();
@@ -67,12 +56,8 @@ class vtkTextureSlicerMapper : public vtkVolumeMapper {
   vtkImageData* ValidatedInput();
   bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image);
   void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image);
-  void Fail(const std::string& message);
 
-  cardio::TransferFunction TransferFunction;
-  vtkTimeStamp TransferFunctionTime;
   vtkTimeStamp TablesTime;
-  std::string LastError;
   int SliceCount = 0;
   std::unique_ptr<cardio::SlicerProgram> Program;
   std::unique_ptr<cardio::RaycastVolumeTexture> VolumeTexture;

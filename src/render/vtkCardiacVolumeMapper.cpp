@@ -1,0 +1,55 @@
+#include "render/vtkCardiacVolumeMapper.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkMath.h>
+#include <vtkPointData.h>
+
+#include "render/RaycastGeometry.h"
+
+vtkCardiacVolumeMapper::vtkCardiacVolumeMapper() { this->TransferFunctionTime.Modified(); }
+
+vtkCardiacVolumeMapper::~vtkCardiacVolumeMapper() = default;
+
+void vtkCardiacVolumeMapper::SetTransferFunction(const cardio::TransferFunction& tf) {
+  this->TransferFunction = tf;
+  this->TransferFunctionTime.Modified();
+  this->Modified();
+}
+
+void vtkCardiacVolumeMapper::Fail(const std::string& message) {
+  if (message != this->LastError) vtkErrorMacro(<< message);
+  this->LastError = message;
+}
+
+vtkImageData* vtkCardiacVolumeMapper::Int16Input(const std::string& mapperName) {
+  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  if (!image) {
+    this->Fail(mapperName + ": no vtkImageData input");
+    return nullptr;
+  }
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetDataType() != VTK_SHORT || scalars->GetNumberOfComponents() != 1) {
+    this->Fail(mapperName + ": the input must hold one VTK_SHORT (int16 HU) component per voxel");
+    return nullptr;
+  }
+  return image;
+}
+
+double* vtkCardiacVolumeMapper::GetBounds() {
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  if (!image) {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  if (this->GetInputAlgorithm()) this->GetInputAlgorithm()->Update();
+  cardio::RaycastGeometry::dataBounds(image, this->Bounds);
+  return this->Bounds;
+}
+
+void vtkCardiacVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TransferFunction revision: " << this->TransferFunction.revision() << "\n"
+     << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
+}

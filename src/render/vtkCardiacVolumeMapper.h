@@ -1,0 +1,44 @@
+#pragma once
+// What our two volume mappers (HWRC raycasting, 3DTM slicing) share: the cardio transfer
+// function they take instead of the vtkVolumeProperty's, the int16 HU image input, the bounds
+// of its box of voxel centres, and the reason the last frame drew nothing.
+#include <vtkVolumeMapper.h>
+
+#include <string>
+
+#include "core/TransferFunction.h"
+
+class vtkCardiacVolumeMapper : public vtkVolumeMapper {
+ public:
+  vtkTypeMacro(vtkCardiacVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  // Copied; renderers rebuild their tables when it changes (TransferFunctionTime).
+  void SetTransferFunction(const cardio::TransferFunction& tf);
+  const cardio::TransferFunction& GetTransferFunction() const { return this->TransferFunction; }
+
+  // Why the last Render() drew nothing ("" after a successful frame).
+  const std::string& GetLastError() const { return this->LastError; }
+
+  // Bounds of the box of voxel centres in data coordinates (the direction matrix applied).
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { vtkVolumeMapper::GetBounds(bounds); }
+
+ protected:
+  vtkCardiacVolumeMapper();
+  ~vtkCardiacVolumeMapper() override;
+
+  // Records (and reports once) why this frame is not drawn.
+  void Fail(const std::string& message);
+  // The updated input if it is a vtkImageData of one VTK_SHORT component, else Fail()s with a
+  // message starting with `mapperName` and returns null.
+  vtkImageData* Int16Input(const std::string& mapperName);
+
+  cardio::TransferFunction TransferFunction;
+  vtkTimeStamp TransferFunctionTime;
+  std::string LastError;
+
+ private:
+  vtkCardiacVolumeMapper(const vtkCardiacVolumeMapper&) = delete;
+  void operator=(const vtkCardiacVolumeMapper&) = delete;
+};
