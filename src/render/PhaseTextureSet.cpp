@@ -11,8 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/EmptySpaceGrid.h"
 #include "io/VtkImageConversion.h"
+#include "render/PhasePrefetcher.h"
+#include "render/RaycastEmptySpace.h"
 #include "render/RaycastVolumeTexture.h"
 
 namespace cardio {
@@ -54,13 +55,13 @@ std::string geometryDifference(vtkImageData* image, vtkImageData* first) {
 }  // namespace
 
 PhaseTextureSet::PhaseTextureSet(std::shared_ptr<const PhaseSeries> series)
-    : series_(std::move(series)), flags_(vtkSmartPointer<vtkTextureObject>::New()) {
+    : series_(std::move(series)) {
   if (!series_ || series_->empty())
     throw std::invalid_argument("4D series: no phases to put on the GPU");
   phaseSlot_.assign(series_->size(), -1);
   capacity_ = series_->size();
   geometryImage_ = structureOnly(series_->geometry());
-  buildUnionRanges();
+  buildBlockRanges();
 }
 
 PhaseTextureSet::~PhaseTextureSet() = default;
@@ -82,9 +83,10 @@ PhaseSeries PhaseTextureSet::seriesFromImages(const std::vector<vtkImageData*>& 
   return series;
 }
 
-void PhaseTextureSet::buildUnionRanges() {
+void PhaseTextureSet::buildBlockRanges() {
   for (std::size_t k = 0; k < series_->size(); ++k) {
-    const EmptySpaceGrid grid(series_->phase(k).volume);
+    phaseGrids_.emplace_back(series_->phase(k).volume);
+    const EmptySpaceGrid& grid = phaseGrids_.back();
     if (k == 0) {
       blockCounts_ = grid.blockCounts();
       unionMin_ = grid.minimum();
@@ -133,18 +135,50 @@ void PhaseTextureSet::update(vtkOpenGLRenderWindow* window, std::size_t first) {
     decideCapacity();
     slots_.resize(capacity_);
     slotPhase_.assign(capacity_, -1);
+    if (capacity_ < size())
+      prefetcher_ = std::make_unique<PhasePrefetcher>(phaseBytes(), kStagingBuffers);
   }
+  if (prefetcher_) return streamRing(first);
+  for (std::size_t phase = 0; phase < size(); ++phase)
+    if (!resident(phase)) uploadInto(phase, phase);
+}
+
+std::size_t PhaseTextureSet::freeSlot(std::size_t first) const {
   const std::size_t n = size();
-  const auto wanted = [&](int phase) {
-    return phase >= 0 && (static_cast<std::size_t>(phase) + n - first) % n < capacity_;
-  };
-  for (std::size_t ahead = 0; ahead < capacity_; ++ahead) {
-    const std::size_t phase = (first + ahead) % n;
-    if (phaseSlot_[phase] >= 0) continue;
-    // A free slot, else the one holding a phase that left the ring.
-    std::size_t slot = 0;
-    while (slotPhase_[slot] >= 0 && wanted(slotPhase_[slot])) ++slot;
-    uploadInto(slot, phase);
+  std::size_t slot = 0;
+  while (slotPhase_[slot] >= 0 &&
+         (static_cast<std::size_t>(slotPhase_[slot]) + n - first) % n < capacity_)
+    ++slot;
+  return slot;
+}
+
+void PhaseTextureSet::streamRing(std::size_t first) {
+  const std::size_t n = size();
+  const std::size_t window = std::min(n, capacity_ + prefetcher_->bufferCount());
+  const auto ahead = [&](std::size_t phase) { return (phase + n - first) % n; };
+  // Copies the playback jumped away from.
+  for (int phase : prefetcher_->phasesHeld())
+    if (ahead(phase) >= window) prefetcher_->discard(phase);
+  // What this frame samples (the phase shown and the next, the bracket) must be resident now.
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::size_t phase = (first + k) % n;
+    if (resident(phase)) continue;
+    if (prefetcher_->holds(static_cast<int>(phase)))
+      commitInto(freeSlot(first), phase);
+    else
+      uploadInto(freeSlot(first), phase);
+  }
+  // The rest of the ring takes the copies that have finished, without waiting for the others.
+  for (std::size_t k = 2; k < capacity_; ++k) {
+    const std::size_t phase = (first + k) % n;
+    if (!resident(phase) && prefetcher_->ready(static_cast<int>(phase)))
+      commitInto(freeSlot(first), phase);
+  }
+  // Keep the pixel buffers copying the nearest phases not yet resident.
+  for (std::size_t k = 2; k < window; ++k) {
+    const std::size_t phase = (first + k) % n;
+    if (resident(phase) || prefetcher_->holds(static_cast<int>(phase))) continue;
+    if (!prefetcher_->stage(static_cast<int>(phase), series_->phase(phase).volume.data())) break;
   }
 }
 
@@ -156,6 +190,19 @@ void PhaseTextureSet::uploadInto(std::size_t slot, std::size_t phase) {
   slotPhase_[slot] = static_cast<int>(phase);
   phaseSlot_[phase] = static_cast<int>(slot);
   ++uploads_;
+}
+
+void PhaseTextureSet::commitInto(std::size_t slot, std::size_t phase) {
+  if (slotPhase_[slot] >= 0) phaseSlot_[slotPhase_[slot]] = -1;
+  if (!slots_[slot]) slots_[slot] = vtkSmartPointer<vtkTextureObject>::New();
+  const auto& dimensions = series_->geometry().dimensions;
+  if (!slots_[slot]->GetHandle())  // storage only; the voxels come from the pixel buffer
+    RaycastVolumeTexture::upload(slots_[slot], context_, dimensions, nullptr);
+  prefetcher_->commit(static_cast<int>(phase), slots_[slot], dimensions);
+  slotPhase_[slot] = static_cast<int>(phase);
+  phaseSlot_[phase] = static_cast<int>(slot);
+  ++uploads_;
+  ++prefetched_;
 }
 
 vtkTextureObject* PhaseTextureSet::texture(std::size_t phase) const {
@@ -172,36 +219,71 @@ std::size_t PhaseTextureSet::gpuBytes() const {
          std::count_if(slotPhase_.begin(), slotPhase_.end(), [](int phase) { return phase >= 0; });
 }
 
-void PhaseTextureSet::updateEmptySpace(vtkOpenGLRenderWindow* window, const TransferFunction& tf,
-                                       vtkMTimeType tfTime, double huMargin) {
-  const bool resident = flags_->GetHandle() && flags_->GetContext() == window;
-  if (resident && tfTime == classifiedTime_) return;
-  empty_.resize(unionMin_.size());
-  std::vector<std::uint8_t> texels(unionMin_.size());
-  for (std::size_t b = 0; b < unionMin_.size(); ++b) {
-    empty_[b] = tf.maxOpacity(unionMin_[b] - huMargin, unionMax_[b] + huMargin) == 0.0;
-    texels[b] = empty_[b] ? 255 : 0;  // normalised, an empty block reads 1.0 in the shader
+PhaseTextureSet::BlockFlags PhaseTextureSet::classify(const std::vector<int16_t>& low,
+                                                      const std::vector<int16_t>& high,
+                                                      const TransferFunction& tf,
+                                                      double huMargin) const {
+  std::vector<std::uint8_t> empty(low.size());
+  std::size_t count = 0;
+  for (std::size_t b = 0; b < low.size(); ++b) {
+    empty[b] = tf.maxOpacity(low[b] - huMargin, high[b] + huMargin) == 0.0;
+    count += empty[b];
   }
-  classifiedTime_ = tfTime;
-  flags_->SetContext(window);
-  flags_->SetInternalFormat(GL_R8);
-  flags_->SetFormat(GL_RED);
-  flags_->SetDataType(GL_UNSIGNED_BYTE);
-  flags_->SetMinificationFilter(vtkTextureObject::Nearest);
-  flags_->SetMagnificationFilter(vtkTextureObject::Nearest);
-  const auto& n = blockCounts_;
-  if (!flags_->Create3DFromRaw(n[0], n[1], n[2], 1, VTK_UNSIGNED_CHAR, texels.data()))
-    throw std::runtime_error("HWRC: the GL refused the 4D series' empty-space block texture");
+  BlockFlags flags{vtkSmartPointer<vtkTextureObject>::New(),
+                   static_cast<double>(count) / static_cast<double>(low.size())};
+  RaycastEmptySpace::uploadFlags(flags.texture, flagsContext_, blockCounts_, empty);
+  return flags;
+}
+
+void PhaseTextureSet::updateEmptySpace(vtkOpenGLRenderWindow* window, const TransferFunction& tf,
+                                       vtkMTimeType tfTime, double huMargin, std::size_t first,
+                                       std::size_t second) {
+  if (window != flagsContext_ || tfTime != classifiedTime_) {
+    releaseFlags(flagsContext_);
+    flagsContext_ = window;
+    classifiedTime_ = tfTime;
+  }
+  const bool perPhase = skipGrid_ == SkipGrid::PerPhase;
+  const std::pair<int, int> key = perPhase
+                                      ? std::make_pair(static_cast<int>(std::min(first, second)),
+                                                       static_cast<int>(std::max(first, second)))
+                                      : std::make_pair(-1, -1);
+  auto found = flags_.find(key);
+  if (found == flags_.end()) {
+    if (!perPhase) {
+      found = flags_.emplace(key, classify(unionMin_, unionMax_, tf, huMargin)).first;
+    } else {
+      const EmptySpaceGrid& a = phaseGrids_[first];
+      const EmptySpaceGrid& b = phaseGrids_[second];
+      std::vector<int16_t> low(a.minimum()), high(a.maximum());
+      for (std::size_t i = 0; i < low.size(); ++i) {
+        low[i] = std::min(low[i], b.minimum()[i]);
+        high[i] = std::max(high[i], b.maximum()[i]);
+      }
+      found = flags_.emplace(key, classify(low, high, tf, huMargin)).first;
+    }
+  }
+  current_ = &found->second;
+}
+
+void PhaseTextureSet::releaseFlags(vtkWindow* window) {
+  if (window)
+    for (auto& entry : flags_) entry.second.texture->ReleaseGraphicsResources(window);
+  flags_.clear();
+  current_ = nullptr;
+  flagsContext_ = nullptr;
 }
 
 void PhaseTextureSet::release(vtkWindow* window) {
   for (auto& texture : slots_)
     if (texture) texture->ReleaseGraphicsResources(window);
+  if (prefetcher_) prefetcher_->release();
+  prefetcher_.reset();
   slots_.clear();
   slotPhase_.clear();
   phaseSlot_.assign(phaseSlot_.size(), -1);
   context_ = nullptr;
-  flags_->ReleaseGraphicsResources(window);
+  releaseFlags(window);
   classifiedTime_ = 0;
 }
 

@@ -1,25 +1,35 @@
 #pragma once
 // The GPU side of a 4D series (paper 3.7, dynamic texture binding): every cardiac phase resident
 // as its own int16 GL_R16_SNORM 3D texture, uploaded once, so that showing another phase binds
-// another texture instead of uploading one. It also holds the series' empty-space flags,
-// classified once per transfer function over the union of the phases' block HU ranges (minimum
-// of the minima, maximum of the maxima): a block is skipped only when every HU any phase or any
-// blend of two phases can take there is invisible, so one flag texture serves every frame.
+// another texture instead of uploading one. It also holds the series' empty-space flags, in one
+// of two kinds (SkipGrid): Union classifies once per transfer function the union of all phases'
+// block HU ranges (minimum of the minima, maximum of the maxima), so one flag texture serves
+// every frame; PerPhase classifies the frame's own phase, or for a blended frame the union of its
+// two phases (a blend of two HU lies between them), so it skips wherever that frame is empty
+// even when the heart fills the block in another phase. Both give the same image.
 //
 // Residency: when the phases do not fit the memory budget (configured, else the free GPU memory
 // that GL_NVX_gpu_memory_info or GL_ATI_meminfo report, else unlimited), only a ring of C >= 2
-// phases is resident: the phase shown and the C - 1 after it, filled ahead, so playing forward
-// uploads one phase per phase step and the bracketing pair is always on the GPU.
+// phases is resident: the phase shown and the C - 1 after it. The ring is filled ahead of time
+// through pixel buffers (PhasePrefetcher): a worker thread copies the next phases not resident
+// into kStagingBuffers buffers while frames are drawn, and a frame moves a finished copy into the
+// slot of the phase that just left the ring. Playing forward, the frame that shows a phase finds
+// it resident; only a jump (or playing faster than a copy takes) uploads synchronously the
+// bracketing pair it needs, and those uploads are counted. The staging buffers are driver (host)
+// memory and not part of the texture budget.
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/EmptySpaceGrid.h"
 #include "core/PhaseSeries.h"
 #include "core/TransferFunction.h"
 
@@ -29,6 +39,8 @@ class vtkTextureObject;
 class vtkWindow;
 
 namespace cardio {
+
+class PhasePrefetcher;
 
 class PhaseTextureSet {
  public:
@@ -56,8 +68,14 @@ class PhaseTextureSet {
   void update(vtkOpenGLRenderWindow* window, std::size_t first);
   // The texture of `phase`, or null when it is not resident.
   vtkTextureObject* texture(std::size_t phase) const;
+  static constexpr std::size_t kStagingBuffers = 2;
+
   // Phase textures uploaded so far: N for N phases with all resident, whatever the phases shown.
   int uploadCount() const { return uploads_; }
+  // Of those, the ring's uploads from pixel buffers filled ahead, and the ones a frame had to make
+  // itself for a phase it was about to show (a cold start or a jump).
+  int prefetchedUploadCount() const { return prefetched_; }
+  int synchronousUploadCount() const { return uploads_ - prefetched_; }
   Residency residency() const {
     return capacity_ < size() ? Residency::Ring : Residency::AllPhases;
   }
@@ -74,21 +92,38 @@ class PhaseTextureSet {
   // A vtkImageData with the series' geometry and no voxels, for placement and bounds.
   vtkImageData* geometryImage() const { return geometryImage_; }
 
-  // Re-classifies the union block ranges and uploads the flags when the transfer function
-  // (`tfTime`) or the context changed; `huMargin` as in EmptySpaceGrid::classify.
+  enum class SkipGrid { Union, PerPhase };
+  void setSkipGrid(SkipGrid grid) { skipGrid_ = grid; }
+  SkipGrid skipGrid() const { return skipGrid_; }
+  // Makes the flags of a frame that blends phase `first` with `second` (second == first for one
+  // phase) current: classified and uploaded once per transfer function (`tfTime`) and context,
+  // then reused; `huMargin` as in EmptySpaceGrid::classify.
   void updateEmptySpace(vtkOpenGLRenderWindow* window, const TransferFunction& tf,
-                        vtkMTimeType tfTime, double huMargin);
-  vtkTextureObject* emptyFlags() const { return flags_; }
+                        vtkMTimeType tfTime, double huMargin, std::size_t first,
+                        std::size_t second);
+  // The current flags and the fraction of the blocks they mark empty.
+  vtkTextureObject* emptyFlags() const { return current_ ? current_->texture.Get() : nullptr; }
+  double emptyFraction() const { return current_ ? current_->emptyFraction : 0.0; }
   const std::array<int, 3>& blockCounts() const { return blockCounts_; }
-  // 1 where the block is empty over the union range (block x fastest), after updateEmptySpace.
-  const std::vector<std::uint8_t>& unionEmptyFlags() const { return empty_; }
 
   void release(vtkWindow* window);
 
  private:
-  void buildUnionRanges();
+  struct BlockFlags {
+    vtkSmartPointer<vtkTextureObject> texture;
+    double emptyFraction = 0;
+  };
+  void buildBlockRanges();
+  BlockFlags classify(const std::vector<int16_t>& low, const std::vector<int16_t>& high,
+                      const TransferFunction& tf, double huMargin) const;
+  void releaseFlags(vtkWindow* window);
   void decideCapacity();
+  void streamRing(std::size_t first);
+  bool resident(std::size_t phase) const { return phaseSlot_[phase] >= 0; }
+  // A slot that is empty or holds a phase outside the ring starting at `first`.
+  std::size_t freeSlot(std::size_t first) const;
   void uploadInto(std::size_t slot, std::size_t phase);
+  void commitInto(std::size_t slot, std::size_t phase);
 
   std::shared_ptr<const PhaseSeries> series_;
   std::vector<vtkSmartPointer<vtkTextureObject>> slots_;
@@ -99,11 +134,16 @@ class PhaseTextureSet {
   std::size_t capacity_ = 0;
   std::string budgetSource_ = "undecided";
   vtkSmartPointer<vtkImageData> geometryImage_;
-  int uploads_ = 0;
+  int uploads_ = 0, prefetched_ = 0;
+  std::unique_ptr<PhasePrefetcher> prefetcher_;  // Ring residency only
   std::array<int, 3> blockCounts_{0, 0, 0};
+  std::vector<EmptySpaceGrid> phaseGrids_;
   std::vector<int16_t> unionMin_, unionMax_;
-  std::vector<std::uint8_t> empty_;
-  vtkSmartPointer<vtkTextureObject> flags_;
+  SkipGrid skipGrid_ = SkipGrid::Union;
+  // Flags made for this transfer function and context, by (first, second); (-1, -1) is Union.
+  std::map<std::pair<int, int>, BlockFlags> flags_;
+  const BlockFlags* current_ = nullptr;
+  vtkOpenGLRenderWindow* flagsContext_ = nullptr;
   vtkMTimeType classifiedTime_ = 0;
 };
 

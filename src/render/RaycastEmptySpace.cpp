@@ -27,17 +27,23 @@ void RaycastEmptySpace::update(vtkOpenGLRenderWindow* window, vtkImageData* imag
   if (!newGrid && resident && tfTime == classifiedTime_) return;
   grid_->classify(tf, huMargin);
   classifiedTime_ = tfTime;
-  const auto& n = grid_->blockCounts();
-  flags_->SetContext(window);
-  flags_->SetInternalFormat(GL_R8);
-  flags_->SetFormat(GL_RED);
-  flags_->SetDataType(GL_UNSIGNED_BYTE);
-  flags_->SetMinificationFilter(vtkTextureObject::Nearest);
-  flags_->SetMagnificationFilter(vtkTextureObject::Nearest);
-  // One byte per block, 1 = empty; normalised it reads 1.0 in the shader.
-  std::vector<std::uint8_t> texels(grid_->emptyFlags().begin(), grid_->emptyFlags().end());
-  for (auto& t : texels) t = t ? 255 : 0;
-  if (!flags_->Create3DFromRaw(n[0], n[1], n[2], 1, VTK_UNSIGNED_CHAR, texels.data()))
+  uploadFlags(flags_, window, grid_->blockCounts(), grid_->emptyFlags());
+}
+
+void RaycastEmptySpace::uploadFlags(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
+                                    const std::array<int, 3>& counts,
+                                    const std::vector<std::uint8_t>& empty) {
+  texture->SetContext(window);
+  texture->SetInternalFormat(GL_R8);
+  texture->SetFormat(GL_RED);
+  texture->SetDataType(GL_UNSIGNED_BYTE);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  // One byte per block; normalised, an empty block reads 1.0 in the shader.
+  std::vector<std::uint8_t> texels(empty.size());
+  for (std::size_t b = 0; b < empty.size(); ++b) texels[b] = empty[b] ? 255 : 0;
+  if (!texture->Create3DFromRaw(counts[0], counts[1], counts[2], 1, VTK_UNSIGNED_CHAR,
+                                texels.data()))
     throw std::runtime_error("HWRC: the GL refused the empty-space block texture");
 }
 

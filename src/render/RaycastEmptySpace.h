@@ -6,8 +6,10 @@
 #include <vtkTextureObject.h>
 #include <vtkType.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/EmptySpaceGrid.h"
 #include "core/TransferFunction.h"
@@ -31,6 +33,10 @@ class RaycastEmptySpace {
   void update(vtkOpenGLRenderWindow* window, vtkImageData* image, int volumeUploads,
               const TransferFunction& tf, vtkMTimeType tfTime, double huMargin);
   vtkTextureObject* flags() const { return flags_; }
+  // Creates `texture` in `window`'s context as the R8 block texture of `empty` (1 = empty, block x
+  // fastest, counts[0] x counts[1] x counts[2]); throws std::runtime_error when the GL refuses it.
+  static void uploadFlags(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
+                          const std::array<int, 3>& counts, const std::vector<std::uint8_t>& empty);
   const EmptySpaceGrid* grid() const { return grid_.get(); }
   void release(vtkWindow* window);
 

@@ -26,7 +26,8 @@ class RaycastVolumeTexture {
   bool update(vtkOpenGLRenderWindow* window, vtkImageData* image);
   vtkTextureObject* texture() const { return texture_; }
   // Creates `texture` in `window`'s context from n[0] x n[1] x n[2] int16 voxels (x fastest) as
-  // GL_R16_SNORM with trilinear filtering; throws std::runtime_error when the GL refuses it.
+  // GL_R16_SNORM with trilinear filtering (null `voxels`: storage only); throws
+  // std::runtime_error when the GL refuses it.
   static void upload(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
                      const std::array<int, 3>& n, const void* voxels);
   int uploadCount() const { return uploads_; }

@@ -22,7 +22,6 @@
 #include "render/RaycastTransferTables.h"
 #include "render/RaycastUniforms.h"
 #include "render/RaycastVolumeTexture.h"
-#include "render/RenderTarget.h"
 
 vtkStandardNewMacro(vtkCardiacRaycastMapper);
 
@@ -49,6 +48,7 @@ void vtkCardiacRaycastMapper::SetPhaseSeries(std::shared_ptr<const cardio::Phase
   this->RemovePhaseSeries();
   this->PhaseTextures = std::make_unique<cardio::PhaseTextureSet>(std::move(series));
   this->PhaseTextures->setMemoryBudget(this->PhaseMemoryBudget);
+  this->SetPerPhaseSkipGrid(this->PerPhaseSkipGrid);
   this->FirstPhase = this->SecondPhase = 0;
   this->Weight = 0.0;
   this->SetInputData(this->PhaseTextures->geometryImage());
@@ -102,6 +102,18 @@ void vtkCardiacRaycastMapper::SetPhaseMemoryBudget(std::size_t bytes) {
   this->Modified();
 }
 
+void vtkCardiacRaycastMapper::SetPerPhaseSkipGrid(bool perPhase) {
+  this->PerPhaseSkipGrid = perPhase;
+  if (this->PhaseTextures)
+    this->PhaseTextures->setSkipGrid(perPhase ? cardio::PhaseTextureSet::SkipGrid::PerPhase
+                                              : cardio::PhaseTextureSet::SkipGrid::Union);
+  this->Modified();
+}
+
+double vtkCardiacRaycastMapper::GetEmptyBlockFraction() const {
+  return this->PhaseTextures ? this->PhaseTextures->emptyFraction() : 0.0;
+}
+
 std::string vtkCardiacRaycastMapper::GetPhaseResidency() const {
   if (!this->PhaseTextures) return "no phase series";
   const cardio::PhaseTextureSet& set = *this->PhaseTextures;
@@ -110,7 +122,9 @@ std::string vtkCardiacRaycastMapper::GetPhaseResidency() const {
   if (!set.context()) return "not drawn yet: " + n + " phases";
   if (set.residency() == cardio::PhaseTextureSet::Residency::AllPhases)
     return "all " + n + " phases resident" + budget;
-  return "streaming ring of " + std::to_string(set.capacity()) + " of " + n + " phases" + budget;
+  return "streaming ring of " + std::to_string(set.capacity()) + " of " + n +
+         " phases filled ahead through " +
+         std::to_string(cardio::PhaseTextureSet::kStagingBuffers) + " pixel buffers" + budget;
 }
 
 std::size_t vtkCardiacRaycastMapper::GetPhaseTextureBytes() const {
@@ -120,6 +134,14 @@ std::size_t vtkCardiacRaycastMapper::GetPhaseTextureBytes() const {
 int vtkCardiacRaycastMapper::GetVolumeUploadCount() const {
   return this->VolumeTexture->uploadCount() +
          (this->PhaseTextures ? this->PhaseTextures->uploadCount() : 0);
+}
+
+int vtkCardiacRaycastMapper::GetPrefetchedUploadCount() const {
+  return this->PhaseTextures ? this->PhaseTextures->prefetchedUploadCount() : 0;
+}
+
+int vtkCardiacRaycastMapper::GetSynchronousUploadCount() const {
+  return this->PhaseTextures ? this->PhaseTextures->synchronousUploadCount() : 0;
 }
 
 vtkTextureObject* vtkCardiacRaycastMapper::VolumeTextureShown() const {
@@ -183,9 +205,10 @@ bool vtkCardiacRaycastMapper::PrepareResources(vtkOpenGLRenderWindow* window, vt
       this->TablesTime.Modified();
     }
     if (skip && this->PhaseTextures)
-      this->PhaseTextures->updateEmptySpace(window, this->TransferFunction,
-                                            this->TransferFunctionTime.GetMTime(),
-                                            cardio::RaycastTransferTables::binWidth());
+      this->PhaseTextures->updateEmptySpace(
+          window, this->TransferFunction, this->TransferFunctionTime.GetMTime(),
+          cardio::RaycastTransferTables::binWidth(), this->FirstPhase,
+          this->BlendsTwoPhases() ? this->SecondPhase : this->FirstPhase);
     else if (skip)
       this->EmptySpace->update(window, image, this->VolumeTexture->uploadCount(),
                                this->TransferFunction, this->TransferFunctionTime.GetMTime(),
@@ -195,20 +218,6 @@ bool vtkCardiacRaycastMapper::PrepareResources(vtkOpenGLRenderWindow* window, vt
     return false;
   }
   return true;
-}
-
-void vtkCardiacRaycastMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
-  vtkOpenGLRenderWindow* window = nullptr;
-  const std::string problem = cardio::prepareRenderTarget(renderer, "HWRC", window);
-  if (!problem.empty()) {
-    this->Fail(problem);
-    return;
-  }
-  vtkImageData* image = this->ValidatedInput();
-  if (!image) return;
-  if (!this->PrepareResources(window, image)) return;
-  this->Draw(renderer, volume, image);
-  this->LastError.clear();
 }
 
 void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) {
@@ -310,6 +319,7 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
              : std::string("none"))
      << "\n"
      << indent << "PhaseResidency: " << this->GetPhaseResidency() << "\n"
+     << indent << "PerPhaseSkipGrid: " << (this->PerPhaseSkipGrid ? "on" : "off") << "\n"
      << indent << "TemporalInterpolation: " << (this->TemporalInterpolation ? "on" : "off") << "\n"
      << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

@@ -88,6 +88,13 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   void SetCardiacTime(double fraction);
   // Exactly phase k. Throws std::out_of_range naming the count when there is no such phase.
   void SetPhase(int k);
+  // The empty-space grid of a series: per frame (its phase, or the union of the two it blends;
+  // on) or the union over all phases (off, the default). Both give the same image; which is
+  // faster is measured by `bench --suite 4d` (docs/BENCHMARKS.md).
+  void SetPerPhaseSkipGrid(bool perPhase);
+  bool GetPerPhaseSkipGrid() const { return this->PerPhaseSkipGrid; }
+  // Fraction of the blocks the last frame's series grid marked empty (0 without a series).
+  double GetEmptyBlockFraction() const;
   // Blend the two bracketing phases (default) or show the first one only.
   vtkSetMacro(TemporalInterpolation, bool);
   vtkGetMacro(TemporalInterpolation, bool);
@@ -104,16 +111,19 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   void SetPhaseMemoryBudget(std::size_t bytes);
   std::size_t GetPhaseMemoryBudget() const { return this->PhaseMemoryBudget; }
   // Which mode the series is in, e.g. "all 10 phases resident (budget: no GPU memory query)" or
-  // "streaming ring of 3 of 10 phases (budget: configured)".
+  // "streaming ring of 3 of 10 phases filled ahead through 2 pixel buffers (budget: configured)".
   std::string GetPhaseResidency() const;
 
   // 3D texture uploads so far: one per input change and one per phase of a series, none for
   // camera, TF or phase changes (a streaming ring adds one per phase entering it).
   int GetVolumeUploadCount() const;
+  // Of a streaming ring's uploads, those from pixel buffers filled ahead of time, and those a
+  // frame made itself for the phases it was about to show (cold start, jump); 0 without a series.
+  int GetPrefetchedUploadCount() const;
+  int GetSynchronousUploadCount() const;
   // Pre-integration table builds so far: one per transfer-function change.
   int GetTableBuildCount() const;
 
-  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
   // A phase series' box when one is set, else the input's (vtkCardiacVolumeMapper).
   double* GetBounds() override;
@@ -139,9 +149,10 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   static std::string VariantDefines(int blendMode, bool skipEmpty, bool shading, bool twoPhases);
   bool BlendsTwoPhases() const;
   vtkTextureObject* VolumeTextureShown() const;
-  vtkImageData* ValidatedInput();
-  bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image);
-  void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image);
+  const char* MapperName() const override { return "HWRC"; }
+  vtkImageData* ValidatedInput() override;
+  bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) override;
+  void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) override;
 
   vtkTimeStamp TablesTime;
   std::unique_ptr<cardio::RaycastProgram> Program;
@@ -153,4 +164,5 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   std::size_t FirstPhase = 0, SecondPhase = 0;
   double Weight = 0.0;
   std::size_t PhaseMemoryBudget = 0;
+  bool PerPhaseSkipGrid = false;
 };

@@ -6,6 +6,7 @@
 #include <vtkPointData.h>
 
 #include "render/RaycastGeometry.h"
+#include "render/RenderTarget.h"
 
 vtkCardiacVolumeMapper::vtkCardiacVolumeMapper() { this->TransferFunctionTime.Modified(); }
 
@@ -35,6 +36,21 @@ vtkImageData* vtkCardiacVolumeMapper::Int16Input(const std::string& mapperName) 
     return nullptr;
   }
   return image;
+}
+
+void vtkCardiacVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
+  this->BeginFrame();
+  vtkOpenGLRenderWindow* window = nullptr;
+  const std::string problem = cardio::prepareRenderTarget(renderer, this->MapperName(), window);
+  if (!problem.empty()) {
+    this->Fail(problem);
+    return;
+  }
+  vtkImageData* image = this->ValidatedInput();
+  if (!image) return;
+  if (!this->PrepareResources(window, image)) return;
+  this->Draw(renderer, volume, image);
+  this->LastError.clear();
 }
 
 double* vtkCardiacVolumeMapper::GetBounds() {

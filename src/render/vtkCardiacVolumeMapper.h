@@ -1,12 +1,15 @@
 #pragma once
 // What our two volume mappers (HWRC raycasting, 3DTM slicing) share: the cardio transfer
 // function they take instead of the vtkVolumeProperty's, the int16 HU image input, the bounds
-// of its box of voxel centres, and the reason the last frame drew nothing.
+// of its box of voxel centres, the reason the last frame drew nothing, and the order of a frame:
+// check the render target, validate the input, prepare the GL resources, draw.
 #include <vtkVolumeMapper.h>
 
 #include <string>
 
 #include "core/TransferFunction.h"
+
+class vtkOpenGLRenderWindow;
 
 class vtkCardiacVolumeMapper : public vtkVolumeMapper {
  public:
@@ -19,6 +22,10 @@ class vtkCardiacVolumeMapper : public vtkVolumeMapper {
 
   // Why the last Render() drew nothing ("" after a successful frame).
   const std::string& GetLastError() const { return this->LastError; }
+
+  // One frame: RenderTarget's checks, then ValidatedInput, PrepareResources and Draw; any step
+  // that fails leaves the frame undrawn with GetLastError saying why.
+  void Render(vtkRenderer* renderer, vtkVolume* volume) final;
 
   // Bounds of the box of voxel centres in data coordinates (the direction matrix applied).
   double* GetBounds() override;
@@ -33,6 +40,16 @@ class vtkCardiacVolumeMapper : public vtkVolumeMapper {
   // The updated input if it is a vtkImageData of one VTK_SHORT component, else Fail()s with a
   // message starting with `mapperName` and returns null.
   vtkImageData* Int16Input(const std::string& mapperName);
+
+  // The name errors start with ("HWRC", "3DTM").
+  virtual const char* MapperName() const = 0;
+  // Called first in every frame, before anything can fail.
+  virtual void BeginFrame() {}
+  // The image to draw, or null after Fail().
+  virtual vtkImageData* ValidatedInput() = 0;
+  // Uploads what changed; false after Fail().
+  virtual bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) = 0;
+  virtual void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) = 0;
 
   cardio::TransferFunction TransferFunction;
   vtkTimeStamp TransferFunctionTime;

@@ -20,7 +20,6 @@
 #include "render/RaycastTransferTables.h"
 #include "render/RaycastUniforms.h"
 #include "render/RaycastVolumeTexture.h"
-#include "render/RenderTarget.h"
 #include "render/SlicerGeometry.h"
 #include "render/SlicerProgram.h"
 
@@ -66,21 +65,6 @@ bool vtkTextureSlicerMapper::PrepareResources(vtkOpenGLRenderWindow* window, vtk
     return false;
   }
   return true;
-}
-
-void vtkTextureSlicerMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
-  this->SliceCount = 0;
-  vtkOpenGLRenderWindow* window = nullptr;
-  const std::string problem = cardio::prepareRenderTarget(renderer, "3DTM", window);
-  if (!problem.empty()) {
-    this->Fail(problem);
-    return;
-  }
-  vtkImageData* image = this->ValidatedInput();
-  if (!image) return;
-  if (!this->PrepareResources(window, image)) return;
-  this->Draw(renderer, volume, image);
-  this->LastError.clear();
 }
 
 namespace {

@@ -40,7 +40,6 @@ class vtkTextureSlicerMapper : public vtkCardiacVolumeMapper {
   // 3D texture uploads so far: one per input change, none for camera or TF changes.
   int GetVolumeUploadCount() const;
 
-  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
  protected:
@@ -53,9 +52,11 @@ class vtkTextureSlicerMapper : public vtkCardiacVolumeMapper {
   vtkTextureSlicerMapper(const vtkTextureSlicerMapper&) = delete;
   void operator=(const vtkTextureSlicerMapper&) = delete;
 
-  vtkImageData* ValidatedInput();
-  bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image);
-  void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image);
+  const char* MapperName() const override { return "3DTM"; }
+  void BeginFrame() override { this->SliceCount = 0; }
+  vtkImageData* ValidatedInput() override;
+  bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) override;
+  void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) override;
 
   vtkTimeStamp TablesTime;
   int SliceCount = 0;

@@ -231,6 +231,29 @@ TEST(PhaseTextureSet, BlendedFrameMatchesTheBlendedVolumeWithSkipping) {
   EXPECT_LE(rmse255(scene.render(), renderAlone(series.phase(1).volume)), 0.5);
 }
 
+TEST(PhaseTextureSet, PerPhaseGridSkipsMoreAndDrawsTheUnionGridsImage) {
+  // The sphere moves across blocks: the union grid keeps every block it ever fills, a frame's own
+  // grid only those it fills then; neither may change a pixel.
+  const auto series = std::make_shared<const PhaseSeries>(beatingSeries(4));
+  Scene unionGrid, phaseGrid;
+  unionGrid.mapper()->SetPhaseSeries(series);
+  phaseGrid.mapper()->SetPhaseSeries(series);
+  phaseGrid.mapper()->SetPerPhaseSkipGrid(true);
+  for (const double t : {0.0, 0.25 + 0.25 * 0.4, 0.75}) {
+    unionGrid.mapper()->SetCardiacTime(t);
+    phaseGrid.mapper()->SetCardiacTime(t);
+    const double rmse = rmse255(phaseGrid.render(), unionGrid.render());
+    const double unionEmpty = unionGrid.mapper()->GetEmptyBlockFraction();
+    const double phaseEmpty = phaseGrid.mapper()->GetEmptyBlockFraction();
+    report("t " + std::to_string(t) + ": empty blocks union " + std::to_string(unionEmpty) +
+               ", per phase " + std::to_string(phaseEmpty) + ", RMSE (/255)",
+           rmse);
+    EXPECT_EQ(rmse, 0.0) << t;
+    EXPECT_GT(unionEmpty, 0.3) << t;
+    EXPECT_GT(phaseEmpty, unionEmpty) << t;
+  }
+}
+
 TEST(PhaseTextureSet, EachPhaseIsUploadedOnceWhateverThePhasesShown) {
   const int n = 5;
   Scene scene;
@@ -255,32 +278,55 @@ TEST(PhaseTextureSet, SmallSeriesStaysResidentUnderTheDefaultBudget) {
   EXPECT_EQ(residency.rfind("all 3 phases resident", 0), 0u) << residency;
 }
 
-TEST(PhaseTextureSet, OverBudgetARingStreamsThePhasesAheadAndStillRendersThemExactly) {
+TEST(PhaseTextureSet, OverBudgetARingFilledAheadDrawsWhatAllPhasesResidentDraw) {
   const int n = 5;
+  const std::size_t phaseBytes = std::size_t{kSize} * kSize * kSize * 2;
+  const auto series = std::make_shared<const PhaseSeries>(beatingSeries(n));
+  Scene resident, ring;
+  resident.mapper()->SetPhaseSeries(series);
+  ring.mapper()->SetPhaseSeries(series);
+  ring.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  // Playing forward across the whole cycle and on into the next, blending as the viewer does:
+  // each frame through the ring must equal the frame with every phase resident.
+  double worst = 0;
+  for (int frame = 0; frame < 24; ++frame) {
+    resident.mapper()->SetCardiacTime(frame / 20.0);
+    ring.mapper()->SetCardiacTime(frame / 20.0);
+    worst = std::max(worst, rmse255(ring.render(), resident.render()));
+  }
+  report("ring vs all resident, worst frame RMSE (/255)", worst);
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_NE(ring.mapper()->GetPhaseResidency().find("ring of 3 of 5"), std::string::npos)
+      << ring.mapper()->GetPhaseResidency();
+  EXPECT_EQ(ring.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
+  // Only the first frame uploaded what it showed itself (phases 0 and 1); every later phase came
+  // through a pixel buffer filled ahead: 2, 3, 4, 0, 1 and 2 again as the next cycle's ring
+  // forms (that last one may still be copying).
+  EXPECT_EQ(ring.mapper()->GetSynchronousUploadCount(), 2);
+  EXPECT_GE(ring.mapper()->GetPrefetchedUploadCount(), 5);
+  EXPECT_LE(ring.mapper()->GetPrefetchedUploadCount(), 6);
+  EXPECT_EQ(resident.mapper()->GetVolumeUploadCount(), n);
+  EXPECT_EQ(resident.mapper()->GetPrefetchedUploadCount(), 0);
+}
+
+TEST(PhaseTextureSet, AJumpOutsideTheRingUploadsTheBracketItNeedsAndDrawsIt) {
+  const int n = 8;
   const std::size_t phaseBytes = std::size_t{kSize} * kSize * kSize * 2;
   const PhaseSeries series = beatingSeries(n);
   Scene scene;
   scene.mapper()->SetPhaseSeries(series);
   scene.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
-  scene.render();
-  EXPECT_NE(scene.mapper()->GetPhaseResidency().find("ring of 3 of 5"), std::string::npos)
-      << scene.mapper()->GetPhaseResidency();
-  EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), 3);  // phases 0, 1, 2
-  EXPECT_EQ(scene.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
-  // Playing forward: phases 1, 2, 3 and 4 become the first, each bringing one phase in.
-  for (int frame = 0; frame < 20; ++frame) {
-    scene.mapper()->SetCardiacTime(frame / 20.0);
-    scene.render();
-  }
-  EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), 3 + 4);
-  EXPECT_EQ(scene.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
-  scene.mapper()->SetPhase(1);  // behind the ring: streamed in again
-  EXPECT_LE(rmse255(scene.render(), renderAlone(series.phase(1).volume)), 0.5);
-  scene.mapper()->SetCardiacTime(0.6 + 0.2 * 0.3);  // phases 3 and 4, w = 0.3
+  scene.render();  // phase 0: 0 and 1 uploaded, 2 and 3 staged ahead
+  EXPECT_EQ(scene.mapper()->GetSynchronousUploadCount(), 2);
+  scene.mapper()->SetCardiacTime((5 + 0.5) / n);  // phases 5 and 6, far from what was staged
   const double rmse = rmse255(
-      scene.render(), renderAlone(blended(series.phase(3).volume, series.phase(4).volume, 0.3)));
-  report("ring: RMSE of a blended frame vs CPU-blended volume (/255)", rmse);
+      scene.render(), renderAlone(blended(series.phase(5).volume, series.phase(6).volume, 0.5)));
+  report("after a jump, RMSE vs CPU-blended volume (/255)", rmse);
   EXPECT_LE(rmse, 0.5);
+  EXPECT_EQ(scene.mapper()->GetSynchronousUploadCount(), 4);
+  // Phase 7 joins the ring once its copy has finished; the ring never exceeds the budget.
+  EXPECT_GE(scene.mapper()->GetPhaseTextureBytes(), 2 * phaseBytes);
+  EXPECT_LE(scene.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
 }
 
 TEST(PhaseTextureSet, InputPathWorksAgainAfterTheSeriesIsRemoved) {
