@@ -29,9 +29,11 @@ const char* kUsage =
     "(0..255 scale), then per data set each mapper's fastest setting with RMSE <= 1/255 and\n"
     "the fps ratios hwrc/vtk-gpu and softrc/vtk-cpu at that matched error. --from re-reads\n"
     "the records of an earlier --json run (summary and plot without re-measuring).\n"
-    "--suite 4d [--size WxH] [--frames N] [--large] [--datasets name=INPUT;...]: static (one\n"
-    "phase) against dynamic (a new phase per frame) fps over the same orbit, for hwrc resident\n"
-    "and streaming and VTK's input swap and per-phase visibility (paper Fig. 13).\n";
+    "--suite 4d [--size WxH] [--frames N] [--large] [--datasets name=INPUT;...] [--plot F]:\n"
+    "static (one phase) against dynamic (a new phase per frame) fps over the same orbit, for\n"
+    "hwrc resident, streaming (a ring filled ahead through pixel buffers), interpolated (two\n"
+    "phases blended) and with a per-phase skip grid, and VTK's input swap and per-phase\n"
+    "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -131,6 +133,15 @@ void printSummary(const nlohmann::json& s) {
   show("softrc_vs_vtk_cpu", "softrc / vtk-cpu");
 }
 
+// The plot of data set d: `path` itself for the first, PATH-<name>.png for the others.
+std::string plotFile(const std::string& path, std::size_t d, std::string name) {
+  if (d == 0) return path;
+  for (char& ch : name)
+    if (ch == '/') ch = '-';
+  const auto dot = path.rfind('.');
+  return path.substr(0, dot) + "-" + name + (dot == std::string::npos ? "" : path.substr(dot));
+}
+
 void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<std::string>& sets,
                 const std::string& path, const std::string& suite) {
   for (std::size_t d = 0; d < sets.size(); ++d) {
@@ -144,14 +155,7 @@ void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<s
       }
     std::vector<PlotSeries> series;
     for (auto& [name, s] : byMapper) series.push_back(s);
-    std::string file = path;
-    if (d > 0) {
-      std::string tag = sets[d];
-      for (char& ch : tag)
-        if (ch == '/') ch = '-';
-      const auto dot = file.rfind('.');
-      file = file.substr(0, dot) + "-" + tag + (dot == std::string::npos ? "" : file.substr(dot));
-    }
+    const std::string file = plotFile(path, d, sets[d]);
     writeBenchmarkPlot(series,
                        {suite + ": " + sets[d] + " (fps against RMSE vs reference)",
                         "RMSE vs reference (0..255 scale)", "frames per second"},
@@ -192,7 +196,10 @@ nlohmann::json cineJson(const CineRecord& r) {
           {"uploads", r.uploads},
           {"uploads_total", r.uploadsTotal},
           {"gpu_bytes", r.gpuBytes},
-          {"residency", r.residency}};
+          {"residency", r.residency},
+          {"prefetched_uploads", r.prefetchedUploads},
+          {"empty_blocks", r.emptyBlocks},
+          {"rmse_vs_union_grid", r.rmseVsUnionGrid}};
 }
 
 nlohmann::json cineSummaryJson(const CineSummary& s) {
@@ -201,29 +208,61 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
           {"summary", true},
           {"ratio_dynamic_vs_static_hwrc", s.dynamicVsStaticHwrc},
           {"ratio_hwrc_vs_vtk_swap_dynamic", s.hwrcVsVtkSwapDynamic},
-          {"ratio_dynamic_vs_static_streaming", s.dynamicVsStaticStreaming}};
+          {"ratio_dynamic_vs_static_streaming", s.dynamicVsStaticStreaming},
+          {"ratio_interpolated_vs_nearest_dynamic", s.interpolatedVsNearestDynamic},
+          {"ratio_phase_grid_vs_union_dynamic", s.phaseGridVsUnionDynamic}};
 }
 
 void printCineRow(const CineRecord& r) {
-  std::printf("%-12s %-15s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f\n", r.dataset.c_str(),
+  std::printf("%-12s %-17s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %6.3f", r.dataset.c_str(),
               r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(), r.msUpload, r.uploads,
-              r.gpuBytes / 1048576.0);
+              r.gpuBytes / 1048576.0, r.emptyBlocks);
+  if (r.rmseVsUnionGrid >= 0) std::printf("  rmse vs union grid %.3f", r.rmseVsUnionGrid);
+  std::printf("\n");
   std::fflush(stdout);
 }
 
 void printCineSummary(const CineSummary& s) {
   std::printf(
       "\n%s: dynamic/static hwrc %.2fx, hwrc/vtk-swap dynamic %.2fx, "
-      "dynamic/static streaming %.2fx\n",
-      s.dataset.c_str(), s.dynamicVsStaticHwrc, s.hwrcVsVtkSwapDynamic, s.dynamicVsStaticStreaming);
+      "dynamic/static streaming %.2fx, interpolated/nearest dynamic %.2fx, "
+      "phase grid/union grid dynamic %.2fx\n",
+      s.dataset.c_str(), s.dynamicVsStaticHwrc, s.hwrcVsVtkSwapDynamic, s.dynamicVsStaticStreaming,
+      s.interpolatedVsNearestDynamic, s.phaseGridVsUnionDynamic);
+}
+
+// Per data set, static and dynamic fps of every mapper side by side.
+void writeCinePlots(const std::vector<CineRecord>& records, const CineSuiteConfig& config,
+                    const std::string& path) {
+  for (std::size_t d = 0; d < config.datasets.size(); ++d) {
+    const std::string& name = config.datasets[d].name;
+    std::vector<std::string> mappers;
+    PlotSeries still{"static", {}, {}}, moving{"dynamic", {}, {}};
+    for (const auto& r : records) {
+      if (r.dataset != name) continue;
+      if (std::find(mappers.begin(), mappers.end(), r.mapper) == mappers.end()) {
+        mappers.push_back(r.mapper);
+        still.y.push_back(0);
+        moving.y.push_back(0);
+      }
+      (r.mode == "static" ? still : moving).y.back() = r.fps();
+    }
+    const std::string file = plotFile(path, d, name);
+    writeBenchmarkBars(mappers, {still, moving},
+                       {"4d: " + name + " (" + std::to_string(config.width) + "x" +
+                            std::to_string(config.height) + "), static against dynamic",
+                        "", "frames per second", false, false, 1000, 600},
+                       file);
+    std::cerr << "bench: wrote " << file << "\n";
+  }
 }
 
 int runCineBench(const ArgParser& args, bool json) {
   CineSuiteConfig config = CineSuiteConfig::standard(args.has("large"));
   applyCineOverrides(args, config);
   if (!json)
-    std::printf("%-12s %-15s %-8s %6s %9s %8s %9s %7s %10s\n", "dataset", "mapper", "mode",
-                "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB");
+    std::printf("%-12s %-17s %-8s %6s %9s %8s %9s %7s %10s %6s\n", "dataset", "mapper", "mode",
+                "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "empty");
   const auto records = runCineSuite(
       config,
       [&](const CineRecord& r) {
@@ -240,6 +279,7 @@ int runCineBench(const ArgParser& args, bool json) {
     else
       printCineSummary(s);
   }
+  if (auto plot = args.value("plot")) writeCinePlots(records, config, *plot);
   return 0;
 }
 

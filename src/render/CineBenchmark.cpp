@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -87,6 +89,20 @@ double timeOrbit(CineWindow& w, const CineSuiteConfig& config, const VolumeGeome
   return median(ms);
 }
 
+std::vector<unsigned char> pixels(CineWindow& w, const CineSuiteConfig& config) {
+  vtkNew<vtkUnsignedCharArray> rgb;
+  w.window->GetPixelData(0, 0, config.width - 1, config.height - 1, 0, rgb);
+  const auto* p = rgb->GetPointer(0);
+  return {p, p + rgb->GetNumberOfValues()};
+}
+
+double rmse(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+  if (a.empty() || a.size() != b.size()) return -1;
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+  return std::sqrt(sum / a.size());
+}
+
 CineRecord baseRecord(const CineData& data, const CineSuiteConfig& config, const char* mapper,
                       bool dynamic) {
   CineRecord r;
@@ -100,16 +116,24 @@ CineRecord baseRecord(const CineData& data, const CineSuiteConfig& config, const
   return r;
 }
 
-// HWRC with every phase resident (budget 0: ask the GPU) or a forced streaming ring.
-CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, std::size_t budget,
+// How one HWRC row is configured.
+struct HwrcVariant {
+  const char* name;
+  std::size_t budget = 0;  // 0: every phase resident (ask the GPU)
+  bool interpolated = false;
+  bool perPhaseGrid = false;
+};
+
+CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const HwrcVariant& variant,
                    bool dynamic) {
   CineWindow w(config);
   vtkNew<vtkCardiacRaycastMapper> mapper;
   mapper->SetTransferFunction(data.tf);
   mapper->SetSampleStep(config.step);
   mapper->SetJitter(false);  // as VTK's mapper below (UseJittering off)
-  mapper->SetTemporalInterpolation(false);
-  mapper->SetPhaseMemoryBudget(budget);
+  mapper->SetTemporalInterpolation(variant.interpolated);
+  mapper->SetPhaseMemoryBudget(variant.budget);
+  mapper->SetPerPhaseSkipGrid(variant.perPhaseGrid);
   mapper->SetPhaseSeries(data.series);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
@@ -117,13 +141,20 @@ CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, std::siz
   w.renderer->AddVolume(volume);
   int uploadsBefore = 0;
   bool counting = false;
-  CineRecord r = baseRecord(data, config, budget ? "hwrc-streaming" : "hwrc", dynamic);
+  double emptySum = 0;
+  CineRecord r = baseRecord(data, config, variant.name, dynamic);
   r.ms = timeOrbit(w, config, data.series->geometry(), [&](int f, bool timed) {
     if (timed && !counting) {
       uploadsBefore = mapper->GetVolumeUploadCount();
       counting = true;
     }
-    mapper->SetPhase(dynamic ? f % data.phases() : 0);
+    // The grid of the timed frame before this one (this frame's is made inside Render()).
+    if (timed && f > config.warmup) emptySum += mapper->GetEmptyBlockFraction();
+    const int k = dynamic ? f % data.phases() : 0;
+    if (variant.interpolated)
+      mapper->SetCardiacTime((k + 0.5) / data.phases());
+    else
+      mapper->SetPhase(k);
   });
   if (!mapper->GetLastError().empty())
     throw std::runtime_error("bench 4d: hwrc cannot render on this GL: " + mapper->GetLastError());
@@ -131,6 +162,9 @@ CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, std::siz
   r.uploads = r.uploadsTotal - uploadsBefore;
   r.gpuBytes = mapper->GetPhaseTextureBytes();
   r.residency = mapper->GetPhaseResidency();
+  r.prefetchedUploads = mapper->GetPrefetchedUploadCount();
+  r.emptyBlocks = (emptySum + mapper->GetEmptyBlockFraction()) / config.frames;
+  r.lastFrame = pixels(w, config);
   return r;
 }
 
@@ -245,10 +279,27 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
       keep(moving);
       return still.ms;
     };
-    pair([&](bool dyn) { return runHwrc(data, config, 0, dyn); }, "hwrc");
+    const std::size_t hwrcDynamic = records.size() + 1;
+    pair([&](bool dyn) { return runHwrc(data, config, {"hwrc"}, dyn); }, "hwrc");
     // A ring of 3 phases forces streaming (one upload per new phase).
-    pair([&](bool dyn) { return runHwrc(data, config, 3 * data.phaseBytes, dyn); },
-         "hwrc-streaming");
+    pair(
+        [&](bool dyn) {
+          return runHwrc(data, config, {"hwrc-streaming", 3 * data.phaseBytes}, dyn);
+        },
+        "hwrc-streaming");
+    pair(
+        [&](bool dyn) {
+          return runHwrc(data, config, {"hwrc-interpolated", 0, true}, dyn);
+        },
+        "hwrc-interpolated");
+    pair(
+        [&](bool dyn) {
+          CineRecord r = runHwrc(data, config, {"hwrc-phase-grid", 0, false, true}, dyn);
+          // The same orbit as hwrc's: its last frame must be hwrc's last frame.
+          r.rmseVsUnionGrid = rmse(r.lastFrame, records[hwrcDynamic - (dyn ? 0 : 1)].lastFrame);
+          return r;
+        },
+        "hwrc-phase-grid");
     const double swapStaticMs =
         pair([&](bool dyn) { return runVtkSwap(data, config, dyn); }, "vtk-swap");
     progress(data.name + ": vtk-visibility dynamic");
@@ -272,6 +323,9 @@ CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::str
   s.hwrcVsVtkSwapDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-swap", "dynamic"));
   s.dynamicVsStaticStreaming =
       ratio(fps("hwrc-streaming", "dynamic"), fps("hwrc-streaming", "static"));
+  s.interpolatedVsNearestDynamic =
+      ratio(fps("hwrc-interpolated", "dynamic"), fps("hwrc", "dynamic"));
+  s.phaseGridVsUnionDynamic = ratio(fps("hwrc-phase-grid", "dynamic"), fps("hwrc", "dynamic"));
   return s;
 }
 

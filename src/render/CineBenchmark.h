@@ -2,7 +2,10 @@
 // `bench --suite 4d`: the paper's Fig. 13 experiment (3.7). Static fps renders one phase over a
 // camera orbit; dynamic fps shows a new phase every frame of the same orbit, so the difference
 // is what changing the volume costs: nothing for HWRC's resident phase textures (dynamic texture
-// binding), one upload per frame for its streaming ring and for VTK's input swap.
+// binding), one upload per frame for its streaming ring (from pixel buffers filled ahead) and
+// for VTK's input swap. Two more HWRC pairs measure the 4D options: temporal interpolation (a
+// blend of two phase textures every frame) and the per-phase empty-space grid against the union
+// grid, whose last frames must be the same image.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -27,16 +30,23 @@ struct CineSuiteConfig {
 // One mapper in one mode over the orbit.
 struct CineRecord {
   std::string dataset;
-  std::string mapper;  // hwrc, hwrc-streaming, vtk-swap, vtk-visibility
-  std::string mode;    // static (phase 0 every frame) or dynamic (phase frame % N)
+  // hwrc, hwrc-streaming, hwrc-interpolated, hwrc-phase-grid, vtk-swap, vtk-visibility
+  std::string mapper;
+  // static (phase 0 every frame) or dynamic (phase frame % N); hwrc-interpolated shows cardiac
+  // time (k + 1/2) / N, halfway between phases k and k + 1 (static: k = 0, dynamic: k = frame).
+  std::string mode;
   int phases = 0;
   int width = 0, height = 0, frames = 0;
   double ms = 0;         // median wall time per frame
   double msUpload = 0;   // dynamic ms minus the same mapper's static ms (0 for static rows)
   int uploads = 0;       // during the timed frames: hwrc 3D texture uploads, vtk-swap input swaps
   int uploadsTotal = 0;  // hwrc: GetVolumeUploadCount() after the run; vtk: uploads
-  std::size_t gpuBytes = 0;  // hwrc: GetPhaseTextureBytes(); vtk: bytes of the images it holds
-  std::string residency;     // hwrc: GetPhaseResidency()
+  std::size_t gpuBytes = 0;     // hwrc: GetPhaseTextureBytes(); vtk: bytes of the images it holds
+  std::string residency;        // hwrc: GetPhaseResidency()
+  int prefetchedUploads = 0;    // hwrc: of uploadsTotal, those from pixel buffers filled ahead
+  double emptyBlocks = 0;       // hwrc: mean fraction of blocks the skip grid marked empty
+  double rmseVsUnionGrid = -1;  // hwrc-phase-grid: last frame against hwrc's (0..255), else -1
+  std::vector<unsigned char> lastFrame;  // RGB of the last timed frame (not printed)
 
   double fps() const { return ms > 0 ? 1000.0 / ms : 0.0; }
 };
@@ -47,6 +57,8 @@ struct CineSummary {
   double dynamicVsStaticHwrc = 0;
   double hwrcVsVtkSwapDynamic = 0;
   double dynamicVsStaticStreaming = 0;
+  double interpolatedVsNearestDynamic = 0;  // hwrc-interpolated dynamic / hwrc dynamic
+  double phaseGridVsUnionDynamic = 0;       // hwrc-phase-grid dynamic / hwrc dynamic
 };
 
 // Runs every mapper and mode on every data set; `onRecord` sees each record as it is measured.

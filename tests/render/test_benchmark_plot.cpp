@@ -41,6 +41,25 @@ TEST(BenchmarkPlot, DrawsOneColouredLinePerSeriesOnLogAxes) {
   std::filesystem::remove(path);
 }
 
+TEST(BenchmarkPlot, DrawsGroupedBarsInEachSeriesColour) {
+  const auto path = std::filesystem::temp_directory_path() / "cardio4d_bars_test.png";
+  std::filesystem::remove(path);
+  writeBenchmarkBars({"hwrc", "vtk-swap"}, {{"static", {}, {10, 8}}, {"dynamic", {}, {9.5, 3}}},
+                     {"4d", "", "fps", false, false, 400, 300}, path.string());
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  // Bars fill areas: far more pixels of each colour than a line would.
+  const int blue = countColour(reader->GetOutput(), 31, 119, 180);
+  const int red = countColour(reader->GetOutput(), 214, 39, 40);
+  EXPECT_GT(blue, 2000);
+  EXPECT_GT(red, 1000);
+  // The dynamic bars (9.5 + 3) cover less than the static ones (10 + 8).
+  EXPECT_LT(red, blue);
+  std::filesystem::remove(path);
+}
+
 TEST(BenchmarkPlot, UnwritablePathIsAnError) {
   EXPECT_THROW(writeBenchmarkPlot({}, {}, "/nonexistent-dir/plot.png"), std::runtime_error);
+  EXPECT_THROW(writeBenchmarkBars({"a"}, {}, {}, "/nonexistent-dir/bars.png"), std::runtime_error);
 }

@@ -49,8 +49,8 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   int seen = 0;
   const auto rs = runCineSuite(
       config, [&](const CineRecord&) { ++seen; }, [](const std::string&) {});
-  ASSERT_EQ(rs.size(), 7u);
-  EXPECT_EQ(seen, 7);
+  ASSERT_EQ(rs.size(), 11u);
+  EXPECT_EQ(seen, 11);
   const auto d = loadSeries(kTiny).geometry().dimensions;
   const std::size_t phaseBytes = 2u * d[0] * d[1] * d[2];
   for (const auto& r : rs) {
@@ -75,6 +75,21 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   EXPECT_GE(ringMoving.uploads, config.frames / 2);
   EXPECT_LE(ringMoving.gpuBytes, 3 * phaseBytes);
   EXPECT_NE(ringMoving.residency.find("streaming"), std::string::npos) << ringMoving.residency;
+  // Playing forward, the ring is filled ahead: after the first frame's two phases every upload
+  // comes from a pixel buffer.
+  EXPECT_EQ(ringMoving.uploadsTotal - ringMoving.prefetchedUploads, 2);
+  // Interpolation blends two resident textures: no uploads either.
+  for (const char* mode : {"static", "dynamic"}) {
+    EXPECT_EQ(row(rs, "hwrc-interpolated", mode).uploads, 0) << mode;
+    EXPECT_EQ(row(rs, "hwrc-interpolated", mode).uploadsTotal, 4) << mode;
+  }
+  // The per-phase grid skips at least what the union grid skips and draws the same image.
+  for (const char* mode : {"static", "dynamic"}) {
+    const auto& grid = row(rs, "hwrc-phase-grid", mode);
+    EXPECT_EQ(grid.rmseVsUnionGrid, 0.0) << mode;
+    EXPECT_GE(grid.emptyBlocks, row(rs, "hwrc", mode).emptyBlocks) << mode;
+    EXPECT_GT(row(rs, "hwrc", mode).emptyBlocks, 0.0) << mode;
+  }
   // VTK's input swap changes the input on every frame of a dynamic orbit, never in a static one.
   EXPECT_EQ(row(rs, "vtk-swap", "static").uploads, 0);
   EXPECT_EQ(row(rs, "vtk-swap", "dynamic").uploads, config.frames);
@@ -84,6 +99,8 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   EXPECT_GT(s.dynamicVsStaticHwrc, 0.0);
   EXPECT_GT(s.hwrcVsVtkSwapDynamic, 0.0);
   EXPECT_GT(s.dynamicVsStaticStreaming, 0.0);
+  EXPECT_GT(s.interpolatedVsNearestDynamic, 0.0);
+  EXPECT_GT(s.phaseGridVsUnionDynamic, 0.0);
 }
 
 TEST(CineBenchmark, RefusesBadSettings) {
