@@ -12,6 +12,7 @@
 #include "Command.h"
 #include "render/BenchmarkPlot.h"
 #include "render/CineBenchmark.h"
+#include "render/InterpolationBenchmark.h"
 #include "render/RaycastBenchmark.h"
 
 namespace cardio {
@@ -33,7 +34,10 @@ const char* kUsage =
     "static (one phase) against dynamic (a new phase per frame) fps over the same orbit, for\n"
     "hwrc resident, streaming (a ring filled ahead through pixel buffers), interpolated (two\n"
     "phases blended) and with a per-phase skip grid, and VTK's input swap and per-phase\n"
-    "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n";
+    "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n"
+    "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
+    "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
+    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -283,10 +287,72 @@ int runCineBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+nlohmann::json interpolationJson(const InterpolationRecord& r) {
+  return {{"suite", "interpolation"},
+          {"time", r.time},
+          {"phase", r.first},
+          {"weight", r.weight},
+          {"hu_rmse_phase", r.huPhase},
+          {"hu_rmse_nearer", r.huNearer},
+          {"hu_rmse_blend", r.huBlend},
+          {"image_rmse_phase", r.imagePhase},
+          {"image_rmse_nearer", r.imageNearer},
+          {"image_rmse_blend", r.imageBlend}};
+}
+
+int runInterpolationBench(const ArgParser& args, bool json) {
+  InterpolationSuiteConfig config;
+  config.phantom = args.value("phantom", config.phantom);
+  config.phases = args.integer("phases", config.phases);
+  if (auto size = args.value("size")) {
+    if (std::sscanf(size->c_str(), "%dx%d", &config.width, &config.height) != 2)
+      throw UsageError("--size expects WxH, e.g. 300x300, got '" + *size + "'");
+  }
+  config.picture = args.value("plot", "");
+  if (!json)
+    std::printf(
+        "%6s %5s %5s | %-26s | %-26s | %-35s\n%6s %5s %5s | %8s %8s %8s | %8s %8s %8s | "
+        "%8s %8s %8s %8s\n",
+        "", "", "", "HU RMSE vs true heart", "image RMSE vs true heart (/255)",
+        "change from previous time (/255)", "t", "k", "w", "phase k", "nearer", "blend", "phase k",
+        "nearer", "blend", "phase k", "nearer", "blend", "truth");
+  InterpolationSummary s;
+  runInterpolationSuite(
+      config,
+      [&](const InterpolationRecord& r) {
+        if (json)
+          std::cout << interpolationJson(r).dump() << std::endl;
+        else
+          std::printf(
+              "%6.3f %5d %5.2f | %8.2f %8.2f %8.2f | %8.3f %8.3f %8.3f | %8.3f %8.3f %8.3f %8.3f\n",
+              r.time, r.first, r.weight, r.huPhase, r.huNearer, r.huBlend, r.imagePhase,
+              r.imageNearer, r.imageBlend, r.stepPhase, r.stepNearer, r.stepBlend, r.stepTruth);
+      },
+      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; }, s);
+  if (json)
+    std::cout
+        << nlohmann::json{{"suite", "interpolation"},           {"summary", true},
+                          {"hu_rmse_phase", s.huPhase},         {"hu_rmse_nearer", s.huNearer},
+                          {"hu_rmse_blend", s.huBlend},         {"image_rmse_phase", s.imagePhase},
+                          {"image_rmse_nearer", s.imageNearer}, {"image_rmse_blend", s.imageBlend},
+                          {"picture_time", s.pictureTime}}
+               .dump()
+        << std::endl;
+  else
+    std::printf(
+        "\nmean over the in-between times: HU RMSE phase k %.2f, nearer %.2f, blend %.2f; "
+        "image RMSE phase k %.3f, nearer %.3f, blend %.3f (/255)\n"
+        "largest frame-to-frame change (/255): phase k %.3f, nearer %.3f, blend %.3f, "
+        "true heart %.3f\n",
+        s.huPhase, s.huNearer, s.huBlend, s.imagePhase, s.imageNearer, s.imageBlend, s.maxStepPhase,
+        s.maxStepNearer, s.maxStepBlend, s.maxStepTruth);
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head", "from", "frames"},
+                        "datasets", "head", "from", "frames", "phantom", "phases"},
                        {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;
@@ -294,6 +360,7 @@ int runBench(const std::vector<std::string>& argv) {
   }
   const bool json = args.has("json");
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
+  if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -316,7 +383,7 @@ int runBench(const std::vector<std::string>& argv) {
     else if (suite == "raycast")
       config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
     else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d)");
+      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -26,6 +26,7 @@
 
 #include "core/PhaseSeries.h"
 #include "core/RgbaImage.h"
+#include "core/TemporalBlend.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
 #include "io/VtkImageConversion.h"
@@ -80,12 +81,7 @@ PhaseSeries beatingSeries(int phases) {
 }
 
 // What the shader's blend gives, rounded to int16: the volume to compare a blended frame with.
-Volume blended(const Volume& a, const Volume& b, double w) {
-  Volume out(a.geometry());
-  for (std::size_t i = 0; i < a.voxelCount(); ++i)
-    out.data()[i] = static_cast<int16_t>(std::lround((1.0 - w) * a.data()[i] + w * b.data()[i]));
-  return out;
-}
+Volume blended(const Volume& a, const Volume& b, double w) { return temporalBlend(a, b, w); }
 
 double rmse255(const RgbaImage& a, const RgbaImage& b) {
   double sum = 0;
