@@ -213,12 +213,13 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
           {"ratio_dynamic_vs_static_hwrc", s.dynamicVsStaticHwrc},
           {"ratio_hwrc_vs_vtk_swap_dynamic", s.hwrcVsVtkSwapDynamic},
           {"ratio_dynamic_vs_static_streaming", s.dynamicVsStaticStreaming},
+          {"ratio_prefetch_vs_sync_streaming_dynamic", s.prefetchVsSyncStreamingDynamic},
           {"ratio_interpolated_vs_nearest_dynamic", s.interpolatedVsNearestDynamic},
           {"ratio_phase_grid_vs_union_dynamic", s.phaseGridVsUnionDynamic}};
 }
 
 void printCineRow(const CineRecord& r) {
-  std::printf("%-12s %-17s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %6.3f", r.dataset.c_str(),
+  std::printf("%-12s %-19s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %6.3f", r.dataset.c_str(),
               r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(), r.msUpload, r.uploads,
               r.gpuBytes / 1048576.0, r.emptyBlocks);
   if (r.rmseVsUnionGrid >= 0) std::printf("  rmse vs union grid %.3f", r.rmseVsUnionGrid);
@@ -229,10 +230,10 @@ void printCineRow(const CineRecord& r) {
 void printCineSummary(const CineSummary& s) {
   std::printf(
       "\n%s: dynamic/static hwrc %.2fx, hwrc/vtk-swap dynamic %.2fx, "
-      "dynamic/static streaming %.2fx, interpolated/nearest dynamic %.2fx, "
-      "phase grid/union grid dynamic %.2fx\n",
+      "dynamic/static streaming %.2fx, streaming prefetched/synchronous dynamic %.2fx, "
+      "interpolated/nearest dynamic %.2fx, phase grid/union grid dynamic %.2fx\n",
       s.dataset.c_str(), s.dynamicVsStaticHwrc, s.hwrcVsVtkSwapDynamic, s.dynamicVsStaticStreaming,
-      s.interpolatedVsNearestDynamic, s.phaseGridVsUnionDynamic);
+      s.prefetchVsSyncStreamingDynamic, s.interpolatedVsNearestDynamic, s.phaseGridVsUnionDynamic);
 }
 
 // Per data set, static and dynamic fps of every mapper side by side.
@@ -265,7 +266,7 @@ int runCineBench(const ArgParser& args, bool json) {
   CineSuiteConfig config = CineSuiteConfig::standard(args.has("large"));
   applyCineOverrides(args, config);
   if (!json)
-    std::printf("%-12s %-17s %-8s %6s %9s %8s %9s %7s %10s %6s\n", "dataset", "mapper", "mode",
+    std::printf("%-12s %-19s %-8s %6s %9s %8s %9s %7s %10s %6s\n", "dataset", "mapper", "mode",
                 "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "empty");
   const auto records = runCineSuite(
       config,

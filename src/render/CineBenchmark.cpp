@@ -122,6 +122,7 @@ struct HwrcVariant {
   std::size_t budget = 0;  // 0: every phase resident (ask the GPU)
   bool interpolated = false;
   bool perPhaseGrid = false;
+  bool prefetch = true;
 };
 
 CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const HwrcVariant& variant,
@@ -134,6 +135,7 @@ CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const Hw
   mapper->SetTemporalInterpolation(variant.interpolated);
   mapper->SetPhaseMemoryBudget(variant.budget);
   mapper->SetPerPhaseSkipGrid(variant.perPhaseGrid);
+  mapper->SetStreamingPrefetch(variant.prefetch);
   mapper->SetPhaseSeries(data.series);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
@@ -287,6 +289,13 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
           return runHwrc(data, config, {"hwrc-streaming", 3 * data.phaseBytes}, dyn);
         },
         "hwrc-streaming");
+    // The same ring without pixel buffers: each phase uploaded in the frame it enters the ring.
+    pair(
+        [&](bool dyn) {
+          return runHwrc(data, config,
+                         {"hwrc-streaming-sync", 3 * data.phaseBytes, false, false, false}, dyn);
+        },
+        "hwrc-streaming-sync");
     pair(
         [&](bool dyn) {
           return runHwrc(data, config, {"hwrc-interpolated", 0, true}, dyn);
@@ -323,6 +332,8 @@ CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::str
   s.hwrcVsVtkSwapDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-swap", "dynamic"));
   s.dynamicVsStaticStreaming =
       ratio(fps("hwrc-streaming", "dynamic"), fps("hwrc-streaming", "static"));
+  s.prefetchVsSyncStreamingDynamic =
+      ratio(fps("hwrc-streaming", "dynamic"), fps("hwrc-streaming-sync", "dynamic"));
   s.interpolatedVsNearestDynamic =
       ratio(fps("hwrc-interpolated", "dynamic"), fps("hwrc", "dynamic"));
   s.phaseGridVsUnionDynamic = ratio(fps("hwrc-phase-grid", "dynamic"), fps("hwrc", "dynamic"));

@@ -2,10 +2,10 @@
 // `bench --suite 4d`: the paper's Fig. 13 experiment (3.7). Static fps renders one phase over a
 // camera orbit; dynamic fps shows a new phase every frame of the same orbit, so the difference
 // is what changing the volume costs: nothing for HWRC's resident phase textures (dynamic texture
-// binding), one upload per frame for its streaming ring (from pixel buffers filled ahead) and
-// for VTK's input swap. Two more HWRC pairs measure the 4D options: temporal interpolation (a
-// blend of two phase textures every frame) and the per-phase empty-space grid against the union
-// grid, whose last frames must be the same image.
+// binding), one upload per frame for its streaming ring (from pixel buffers filled ahead, or
+// synchronously in the frame a phase enters the ring) and for VTK's input swap. Two more HWRC pairs
+// measure the 4D options: temporal interpolation (a blend of two phase textures every frame) and
+// the per-phase empty-space grid against the union grid, whose last frames must be the same image.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -30,7 +30,8 @@ struct CineSuiteConfig {
 // One mapper in one mode over the orbit.
 struct CineRecord {
   std::string dataset;
-  // hwrc, hwrc-streaming, hwrc-interpolated, hwrc-phase-grid, vtk-swap, vtk-visibility
+  // hwrc, hwrc-streaming, hwrc-streaming-sync, hwrc-interpolated, hwrc-phase-grid, vtk-swap,
+  // vtk-visibility
   std::string mapper;
   // static (phase 0 every frame) or dynamic (phase frame % N); hwrc-interpolated shows cardiac
   // time (k + 1/2) / N, halfway between phases k and k + 1 (static: k = 0, dynamic: k = frame).
@@ -57,8 +58,9 @@ struct CineSummary {
   double dynamicVsStaticHwrc = 0;
   double hwrcVsVtkSwapDynamic = 0;
   double dynamicVsStaticStreaming = 0;
-  double interpolatedVsNearestDynamic = 0;  // hwrc-interpolated dynamic / hwrc dynamic
-  double phaseGridVsUnionDynamic = 0;       // hwrc-phase-grid dynamic / hwrc dynamic
+  double prefetchVsSyncStreamingDynamic = 0;  // hwrc-streaming / hwrc-streaming-sync, dynamic
+  double interpolatedVsNearestDynamic = 0;    // hwrc-interpolated dynamic / hwrc dynamic
+  double phaseGridVsUnionDynamic = 0;         // hwrc-phase-grid dynamic / hwrc dynamic
 };
 
 // Runs every mapper and mode on every data set; `onRecord` sees each record as it is measured.

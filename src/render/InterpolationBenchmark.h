@@ -22,7 +22,7 @@ struct InterpolationSuiteConfig {
   std::string preset = "cardiac";
   int width = 300, height = 300;
   double step = 0.5;
-  ViewSpec view{30.0, -20.0, 1.8, false};  // close on the heart
+  ViewSpec view{30.0, -20.0, 1.4, false};  // closer on the heart
   std::string picture;                     // PNG path, "" for none
 };
 

@@ -135,12 +135,22 @@ void PhaseTextureSet::update(vtkOpenGLRenderWindow* window, std::size_t first) {
     decideCapacity();
     slots_.resize(capacity_);
     slotPhase_.assign(capacity_, -1);
-    if (capacity_ < size())
+    if (capacity_ < size() && prefetch_)
       prefetcher_ = std::make_unique<PhasePrefetcher>(phaseBytes(), kStagingBuffers);
   }
   if (prefetcher_) return streamRing(first);
-  for (std::size_t phase = 0; phase < size(); ++phase)
-    if (!resident(phase)) uploadInto(phase, phase);
+  // Every phase resident, or a ring without pixel buffers: what is missing is uploaded now.
+  for (std::size_t k = 0; k < capacity_; ++k) {
+    const std::size_t phase = (first + k) % size();
+    if (!resident(phase)) uploadInto(freeSlot(first), phase);
+  }
+}
+
+void PhaseTextureSet::setPrefetch(bool on) {
+  prefetch_ = on;
+  if (!context_) return;
+  context_->MakeCurrent();
+  release(context_);
 }
 
 std::size_t PhaseTextureSet::freeSlot(std::size_t first) const {

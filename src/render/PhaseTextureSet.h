@@ -62,6 +62,10 @@ class PhaseTextureSet {
   // Bytes for the phase textures; 0 (the default) asks the GPU. The textures are released (in
   // their context) and the residency decided again at the next update.
   void setMemoryBudget(std::size_t bytes);
+  // Fill a ring ahead of time through pixel buffers (default), or upload each phase in the frame
+  // that brings it into the ring (the comparison the 4d bench makes). Released as setMemoryBudget.
+  void setPrefetch(bool on);
+  bool prefetch() const { return prefetch_; }
   // Makes phase `first` and the phases after it resident in `window`'s context: all phases (each
   // uploaded once) when they fit the budget, else the ring. The first call in a context decides
   // the residency. Throws std::runtime_error when the GL refuses a texture.
@@ -135,7 +139,8 @@ class PhaseTextureSet {
   std::string budgetSource_ = "undecided";
   vtkSmartPointer<vtkImageData> geometryImage_;
   int uploads_ = 0, prefetched_ = 0;
-  std::unique_ptr<PhasePrefetcher> prefetcher_;  // Ring residency only
+  bool prefetch_ = true;
+  std::unique_ptr<PhasePrefetcher> prefetcher_;  // Ring residency with prefetch_ only
   std::array<int, 3> blockCounts_{0, 0, 0};
   std::vector<EmptySpaceGrid> phaseGrids_;
   std::vector<int16_t> unionMin_, unionMax_;

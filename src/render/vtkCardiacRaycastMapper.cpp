@@ -48,6 +48,7 @@ void vtkCardiacRaycastMapper::SetPhaseSeries(std::shared_ptr<const cardio::Phase
   this->RemovePhaseSeries();
   this->PhaseTextures = std::make_unique<cardio::PhaseTextureSet>(std::move(series));
   this->PhaseTextures->setMemoryBudget(this->PhaseMemoryBudget);
+  this->PhaseTextures->setPrefetch(this->StreamingPrefetch);
   this->SetPerPhaseSkipGrid(this->PerPhaseSkipGrid);
   this->FirstPhase = this->SecondPhase = 0;
   this->Weight = 0.0;
@@ -102,6 +103,12 @@ void vtkCardiacRaycastMapper::SetPhaseMemoryBudget(std::size_t bytes) {
   this->Modified();
 }
 
+void vtkCardiacRaycastMapper::SetStreamingPrefetch(bool on) {
+  this->StreamingPrefetch = on;
+  if (this->PhaseTextures) this->PhaseTextures->setPrefetch(on);
+  this->Modified();
+}
+
 void vtkCardiacRaycastMapper::SetPerPhaseSkipGrid(bool perPhase) {
   this->PerPhaseSkipGrid = perPhase;
   if (this->PhaseTextures)
@@ -122,9 +129,13 @@ std::string vtkCardiacRaycastMapper::GetPhaseResidency() const {
   if (!set.context()) return "not drawn yet: " + n + " phases";
   if (set.residency() == cardio::PhaseTextureSet::Residency::AllPhases)
     return "all " + n + " phases resident" + budget;
-  return "streaming ring of " + std::to_string(set.capacity()) + " of " + n +
-         " phases filled ahead through " +
-         std::to_string(cardio::PhaseTextureSet::kStagingBuffers) + " pixel buffers" + budget;
+  const std::string filling = set.prefetch()
+                                  ? " filled ahead through " +
+                                        std::to_string(cardio::PhaseTextureSet::kStagingBuffers) +
+                                        " pixel buffers"
+                                  : " uploaded as each phase enters it";
+  return "streaming ring of " + std::to_string(set.capacity()) + " of " + n + " phases" + filling +
+         budget;
 }
 
 std::size_t vtkCardiacRaycastMapper::GetPhaseTextureBytes() const {
@@ -319,6 +330,7 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
              : std::string("none"))
      << "\n"
      << indent << "PhaseResidency: " << this->GetPhaseResidency() << "\n"
+     << indent << "StreamingPrefetch: " << (this->StreamingPrefetch ? "on" : "off") << "\n"
      << indent << "PerPhaseSkipGrid: " << (this->PerPhaseSkipGrid ? "on" : "off") << "\n"
      << indent << "TemporalInterpolation: " << (this->TemporalInterpolation ? "on" : "off") << "\n"
      << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";

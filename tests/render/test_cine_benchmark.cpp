@@ -49,8 +49,8 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   int seen = 0;
   const auto rs = runCineSuite(
       config, [&](const CineRecord&) { ++seen; }, [](const std::string&) {});
-  ASSERT_EQ(rs.size(), 11u);
-  EXPECT_EQ(seen, 11);
+  ASSERT_EQ(rs.size(), 13u);
+  EXPECT_EQ(seen, 13);
   const auto d = loadSeries(kTiny).geometry().dimensions;
   const std::size_t phaseBytes = 2u * d[0] * d[1] * d[2];
   for (const auto& r : rs) {
@@ -78,6 +78,12 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   // Playing forward, the ring is filled ahead: after the first frame's two phases every upload
   // comes from a pixel buffer.
   EXPECT_EQ(ringMoving.uploadsTotal - ringMoving.prefetchedUploads, 2);
+  // Without pixel buffers the same ring uploads every phase itself, as many as with them.
+  const auto& syncMoving = row(rs, "hwrc-streaming-sync", "dynamic");
+  EXPECT_EQ(syncMoving.prefetchedUploads, 0);
+  EXPECT_GE(syncMoving.uploads, config.frames / 2);
+  EXPECT_NE(syncMoving.residency.find("uploaded as each phase enters it"), std::string::npos)
+      << syncMoving.residency;
   // Interpolation blends two resident textures: no uploads either.
   for (const char* mode : {"static", "dynamic"}) {
     EXPECT_EQ(row(rs, "hwrc-interpolated", mode).uploads, 0) << mode;
@@ -100,6 +106,7 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   EXPECT_GT(s.hwrcVsVtkSwapDynamic, 0.0);
   EXPECT_GT(s.dynamicVsStaticStreaming, 0.0);
   EXPECT_GT(s.interpolatedVsNearestDynamic, 0.0);
+  EXPECT_GT(s.prefetchVsSyncStreamingDynamic, 0.0);
   EXPECT_GT(s.phaseGridVsUnionDynamic, 0.0);
 }
 

@@ -278,20 +278,31 @@ TEST(PhaseTextureSet, OverBudgetARingFilledAheadDrawsWhatAllPhasesResidentDraw) 
   const int n = 5;
   const std::size_t phaseBytes = std::size_t{kSize} * kSize * kSize * 2;
   const auto series = std::make_shared<const PhaseSeries>(beatingSeries(n));
-  Scene resident, ring;
+  Scene resident, ring, syncRing;
   resident.mapper()->SetPhaseSeries(series);
   ring.mapper()->SetPhaseSeries(series);
   ring.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  syncRing.mapper()->SetPhaseSeries(series);
+  syncRing.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  syncRing.mapper()->SetStreamingPrefetch(false);
   // Playing forward across the whole cycle and on into the next, blending as the viewer does:
-  // each frame through the ring must equal the frame with every phase resident.
-  double worst = 0;
+  // each frame through the ring (with or without pixel buffers) must equal the frame with every
+  // phase resident.
+  double worst = 0, worstSync = 0;
   for (int frame = 0; frame < 24; ++frame) {
     resident.mapper()->SetCardiacTime(frame / 20.0);
     ring.mapper()->SetCardiacTime(frame / 20.0);
-    worst = std::max(worst, rmse255(ring.render(), resident.render()));
+    syncRing.mapper()->SetCardiacTime(frame / 20.0);
+    const RgbaImage expected = resident.render();
+    worst = std::max(worst, rmse255(ring.render(), expected));
+    worstSync = std::max(worstSync, rmse255(syncRing.render(), expected));
   }
   report("ring vs all resident, worst frame RMSE (/255)", worst);
+  report("ring without pixel buffers vs all resident, worst frame RMSE (/255)", worstSync);
   EXPECT_EQ(worst, 0.0);
+  EXPECT_EQ(worstSync, 0.0);
+  EXPECT_EQ(syncRing.mapper()->GetPrefetchedUploadCount(), 0);
+  EXPECT_EQ(syncRing.mapper()->GetVolumeUploadCount(), 3 + 5);  // 0-2, then 3, 4, 0, 1, 2
   EXPECT_NE(ring.mapper()->GetPhaseResidency().find("ring of 3 of 5"), std::string::npos)
       << ring.mapper()->GetPhaseResidency();
   EXPECT_EQ(ring.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
