@@ -122,7 +122,7 @@ struct HwrcVariant {
   std::size_t budget = 0;  // 0: every phase resident (ask the GPU)
   bool interpolated = false;
   bool perPhaseGrid = false;
-  bool prefetch = true;
+  int prefetch = vtkCardiacRaycastMapper::PREFETCH_ALWAYS;  // streaming rows: measured as named
 };
 
 CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const HwrcVariant& variant,
@@ -293,7 +293,9 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
     pair(
         [&](bool dyn) {
           return runHwrc(data, config,
-                         {"hwrc-streaming-sync", 3 * data.phaseBytes, false, false, false}, dyn);
+                         {"hwrc-streaming-sync", 3 * data.phaseBytes, false, false,
+                          vtkCardiacRaycastMapper::PREFETCH_NEVER},
+                         dyn);
         },
         "hwrc-streaming-sync");
     pair(

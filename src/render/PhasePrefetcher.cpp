@@ -21,6 +21,19 @@ PhasePrefetcher::~PhasePrefetcher() {
   worker_.join();
 }
 
+bool PhasePrefetcher::supported() {
+  return glewIsSupported("GL_VERSION_4_4") || glewIsSupported("GL_ARB_buffer_storage");
+}
+
+bool PhasePrefetcher::transfersRunBesideTheCpu() {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (!renderer) return false;
+  const std::string name(renderer);
+  for (const char* cpu : {"llvmpipe", "softpipe", "swrast", "SWR", "Software Rasterizer"})
+    if (name.find(cpu) != std::string::npos) return false;
+  return true;
+}
+
 void PhasePrefetcher::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -60,26 +73,45 @@ std::vector<int> PhasePrefetcher::phasesHeld() const {
   return phases;
 }
 
+int PhasePrefetcher::freeBuffer() {
+  for (std::size_t i = 0; i < buffers_.size(); ++i) {
+    Buffer& b = buffers_[i];
+    if (b.phase >= 0) continue;
+    if (b.read) {
+      // Never wait here: a buffer the GPU still reads is simply not free yet.
+      if (glClientWaitSync(b.read, 0, 0) == GL_TIMEOUT_EXPIRED) continue;
+      glDeleteSync(b.read);
+      b.read = nullptr;
+    }
+    return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void PhasePrefetcher::allocate(Buffer& b) {
+  const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+  glGenBuffers(1, &b.handle);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b.handle);
+  glBufferStorage(GL_PIXEL_UNPACK_BUFFER, static_cast<GLsizeiptr>(phaseBytes_), nullptr, flags);
+  b.mapped =
+      glMapBufferRange(GL_PIXEL_UNPACK_BUFFER, 0, static_cast<GLsizeiptr>(phaseBytes_), flags);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  if (!b.mapped) {
+    glDeleteBuffers(1, &b.handle);
+    b.handle = 0;
+    throw std::runtime_error("HWRC: the GL refused a persistently mapped " +
+                             std::to_string(phaseBytes_) + "-byte pixel buffer for streaming");
+  }
+}
+
 bool PhasePrefetcher::stage(int phase, const void* voxels) {
-  const int free = find(-1);
+  const int free = freeBuffer();
   if (free < 0) return false;
   Buffer& b = buffers_[free];
-  if (!b.handle) glGenBuffers(1, &b.handle);
-  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b.handle);
-  // A fresh store each time (orphaning): the transfer that last read this buffer may still be
-  // running on the GPU, and mapping must not wait for it.
-  glBufferData(GL_PIXEL_UNPACK_BUFFER, static_cast<GLsizeiptr>(phaseBytes_), nullptr,
-               GL_STREAM_DRAW);
-  void* mapped = glMapBufferRange(GL_PIXEL_UNPACK_BUFFER, 0, static_cast<GLsizeiptr>(phaseBytes_),
-                                  GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
-  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-  if (!mapped)
-    throw std::runtime_error("HWRC: the GL refused to map a " + std::to_string(phaseBytes_) +
-                             "-byte pixel buffer for streaming phase " + std::to_string(phase));
+  if (!b.handle) allocate(b);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     b.phase = phase;
-    b.mapped = mapped;
     b.copied = false;
     copies_.push_back({static_cast<std::size_t>(free), voxels});
   }
@@ -92,26 +124,20 @@ void PhasePrefetcher::waitCopied(std::size_t buffer) {
   changed_.wait(lock, [&] { return buffers_[buffer].copied; });
 }
 
-void PhasePrefetcher::unmap(Buffer& b) {
-  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b.handle);
-  glUnmapBuffer(GL_PIXEL_UNPACK_BUFFER);
-  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-  b.mapped = nullptr;
-}
-
 void PhasePrefetcher::commit(int phase, vtkTextureObject* texture, const std::array<int, 3>& n) {
   const int i = phase >= 0 ? find(phase) : -1;
   if (i < 0) throw std::logic_error("HWRC: phase " + std::to_string(phase) + " was never staged");
   waitCopied(i);
   Buffer& b = buffers_[i];
-  unmap(b);
   texture->Activate();
   glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b.handle);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // With an unpack buffer bound, the data argument is an offset into it.
+  // With an unpack buffer bound, the data argument is an offset into it. The mapping is
+  // coherent, so the worker's finished copy is what this transfer reads.
   glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, n[0], n[1], n[2], GL_RED, GL_SHORT, nullptr);
   glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
   texture->Deactivate();
+  b.read = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   b.phase = -1;
 }
 
@@ -119,16 +145,21 @@ void PhasePrefetcher::discard(int phase) {
   const int i = phase >= 0 ? find(phase) : -1;
   if (i < 0) return;
   waitCopied(i);
-  unmap(buffers_[i]);
   buffers_[i].phase = -1;
 }
 
 void PhasePrefetcher::release() {
-  for (std::size_t i = 0; i < buffers_.size(); ++i) {
-    Buffer& b = buffers_[i];
+  for (Buffer& b : buffers_) {
     if (b.phase >= 0) discard(b.phase);
-    if (b.handle) glDeleteBuffers(1, &b.handle);
+    if (b.read) glDeleteSync(b.read);
+    b.read = nullptr;
+    if (!b.handle) continue;
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b.handle);
+    glUnmapBuffer(GL_PIXEL_UNPACK_BUFFER);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glDeleteBuffers(1, &b.handle);
     b.handle = 0;
+    b.mapped = nullptr;
   }
 }
 

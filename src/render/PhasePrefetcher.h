@@ -1,10 +1,14 @@
 #pragma once
 // Fills the streaming ring ahead of time (PhaseTextureSet, Ring residency): a phase that will be
-// shown soon is staged into a pixel-unpack buffer object by a worker thread copying its int16
-// voxels into the mapped buffer, while the GL thread keeps drawing; a later frame moves it into a
-// ring texture with glTexSubImage3D from the buffer, a copy the driver runs without the CPU
-// (DMA on a discrete GPU). So the frame that shows the phase finds it resident, and the frame
-// that starts its upload pays for neither the CPU copy nor a synchronous transfer.
+// shown soon is staged into a pixel-unpack buffer by a worker thread copying its int16 voxels
+// into the buffer's persistent mapping, while the GL thread keeps drawing; a later frame moves it
+// into a ring texture with glTexSubImage3D from the buffer, a transfer the driver runs without
+// the CPU (DMA on a discrete GPU). So the frame that shows the phase finds it resident, and the
+// frame that starts its upload pays neither for the CPU copy nor for a synchronous transfer.
+//
+// The buffers are allocated and mapped once (glBufferStorage, persistent and coherent: no
+// allocation, map or unmap per phase); a fence after each transfer keeps the worker from
+// overwriting a buffer the GPU still reads. Needs GL 4.4 or GL_ARB_buffer_storage (supported()).
 //
 // Every method except the destructor is called on the GL thread with the buffers' context
 // current.
@@ -17,6 +21,7 @@
 #include <vector>
 
 class vtkTextureObject;
+struct __GLsync;
 
 namespace cardio {
 
@@ -24,14 +29,21 @@ class PhasePrefetcher {
  public:
   // `buffers` pixel buffers of `phaseBytes` each (allocated at the first stage()).
   PhasePrefetcher(std::size_t phaseBytes, std::size_t buffers);
-  // Waits for copies in flight (the buffers stay mapped: call release() while the context is
-  // alive to free them).
+  // Waits for copies in flight (call release() while the context is alive to free the buffers).
   ~PhasePrefetcher();
   PhasePrefetcher(const PhasePrefetcher&) = delete;
   PhasePrefetcher& operator=(const PhasePrefetcher&) = delete;
 
+  // Whether the current context has persistent buffer mappings.
+  static bool supported();
+  // Whether the current context's textures live in GPU memory, so that a transfer from a pixel
+  // buffer runs beside the CPU. False for the CPU rasterisers (llvmpipe, softpipe, swrast, SWR):
+  // their textures are host memory and a pixel buffer only adds a copy.
+  static bool transfersRunBesideTheCpu();
+
   // Starts copying `phase` (`voxels`, phaseBytes of them) into a free buffer; false when every
-  // buffer is taken. Throws std::runtime_error when the GL refuses the buffer.
+  // buffer is taken or still read by a transfer. Throws std::runtime_error when the GL refuses
+  // the buffer.
   bool stage(int phase, const void* voxels);
   // Whether a buffer holds `phase`, copied or still copying.
   bool holds(int phase) const;
@@ -40,8 +52,8 @@ class PhasePrefetcher {
   // Phases held (copied or copying).
   std::vector<int> phasesHeld() const;
   // Moves `phase` into `texture` (a 3D texture of dimensions `n`, allocated, GL_RED / GL_SHORT),
-  // waiting for its copy first, and frees the buffer. Throws std::logic_error when no buffer
-  // holds the phase.
+  // waiting for its copy first; the buffer is free again once the GPU has read it. Throws
+  // std::logic_error when no buffer holds the phase.
   void commit(int phase, vtkTextureObject* texture, const std::array<int, 3>& n);
   // Frees the buffer holding `phase` (waiting for its copy) without uploading it.
   void discard(int phase);
@@ -49,14 +61,14 @@ class PhasePrefetcher {
   void release();
 
   std::size_t bufferCount() const { return buffers_.size(); }
-  std::size_t bytesPerBuffer() const { return phaseBytes_; }
 
  private:
   struct Buffer {
     unsigned handle = 0;
-    int phase = -1;          // -1: free
-    void* mapped = nullptr;  // while mapped (copy pending or done, not yet committed)
-    bool copied = false;     // guarded by mutex_
+    void* mapped = nullptr;    // the persistent mapping
+    int phase = -1;            // -1: holds nothing
+    bool copied = false;       // guarded by mutex_
+    __GLsync* read = nullptr;  // fence after the last transfer from this buffer
   };
   struct Copy {
     std::size_t buffer;
@@ -64,8 +76,10 @@ class PhasePrefetcher {
   };
 
   int find(int phase) const;
+  // A buffer that holds nothing and that no transfer still reads, or -1.
+  int freeBuffer();
+  void allocate(Buffer& b);
   void waitCopied(std::size_t buffer);
-  void unmap(Buffer& b);
   void work();
 
   const std::size_t phaseBytes_;

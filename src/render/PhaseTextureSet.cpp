@@ -135,7 +135,10 @@ void PhaseTextureSet::update(vtkOpenGLRenderWindow* window, std::size_t first) {
     decideCapacity();
     slots_.resize(capacity_);
     slotPhase_.assign(capacity_, -1);
-    if (capacity_ < size() && prefetch_)
+    const bool wanted =
+        prefetch_ == Prefetch::Always ||
+        (prefetch_ == Prefetch::Auto && PhasePrefetcher::transfersRunBesideTheCpu());
+    if (capacity_ < size() && wanted && PhasePrefetcher::supported())
       prefetcher_ = std::make_unique<PhasePrefetcher>(phaseBytes(), kStagingBuffers);
   }
   if (prefetcher_) return streamRing(first);
@@ -146,8 +149,8 @@ void PhaseTextureSet::update(vtkOpenGLRenderWindow* window, std::size_t first) {
   }
 }
 
-void PhaseTextureSet::setPrefetch(bool on) {
-  prefetch_ = on;
+void PhaseTextureSet::setPrefetch(Prefetch mode) {
+  prefetch_ = mode;
   if (!context_) return;
   context_->MakeCurrent();
   release(context_);

@@ -62,10 +62,16 @@ class PhaseTextureSet {
   // Bytes for the phase textures; 0 (the default) asks the GPU. The textures are released (in
   // their context) and the residency decided again at the next update.
   void setMemoryBudget(std::size_t bytes);
-  // Fill a ring ahead of time through pixel buffers (default), or upload each phase in the frame
-  // that brings it into the ring (the comparison the 4d bench makes). Released as setMemoryBudget.
-  void setPrefetch(bool on);
-  bool prefetch() const { return prefetch_; }
+  // How a ring is filled: through pixel buffers ahead of time (Always), by uploading each phase
+  // in the frame that brings it into the ring (Never), or (Auto, the default) through pixel
+  // buffers where the GL's transfers run beside the CPU and directly on a CPU rasteriser, where
+  // a pixel buffer only adds a copy (PhasePrefetcher::transfersRunBesideTheCpu). Released as
+  // setMemoryBudget.
+  enum class Prefetch { Auto, Always, Never };
+  void setPrefetch(Prefetch mode);
+  // Whether the ring is being filled through pixel buffers: a ring, the mode, and a GL with
+  // persistent buffer mappings (GL 4.4 or GL_ARB_buffer_storage).
+  bool prefetching() const { return static_cast<bool>(prefetcher_); }
   // Makes phase `first` and the phases after it resident in `window`'s context: all phases (each
   // uploaded once) when they fit the budget, else the ring. The first call in a context decides
   // the residency. Throws std::runtime_error when the GL refuses a texture.
@@ -139,8 +145,8 @@ class PhaseTextureSet {
   std::string budgetSource_ = "undecided";
   vtkSmartPointer<vtkImageData> geometryImage_;
   int uploads_ = 0, prefetched_ = 0;
-  bool prefetch_ = true;
-  std::unique_ptr<PhasePrefetcher> prefetcher_;  // Ring residency with prefetch_ only
+  Prefetch prefetch_ = Prefetch::Auto;
+  std::unique_ptr<PhasePrefetcher> prefetcher_;  // Ring residency only, see prefetching()
   std::array<int, 3> blockCounts_{0, 0, 0};
   std::vector<EmptySpaceGrid> phaseGrids_;
   std::vector<int16_t> unionMin_, unionMax_;

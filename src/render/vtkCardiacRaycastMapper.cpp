@@ -48,7 +48,7 @@ void vtkCardiacRaycastMapper::SetPhaseSeries(std::shared_ptr<const cardio::Phase
   this->RemovePhaseSeries();
   this->PhaseTextures = std::make_unique<cardio::PhaseTextureSet>(std::move(series));
   this->PhaseTextures->setMemoryBudget(this->PhaseMemoryBudget);
-  this->PhaseTextures->setPrefetch(this->StreamingPrefetch);
+  this->SetStreamingPrefetch(this->StreamingPrefetch);
   this->SetPerPhaseSkipGrid(this->PerPhaseSkipGrid);
   this->FirstPhase = this->SecondPhase = 0;
   this->Weight = 0.0;
@@ -103,9 +103,14 @@ void vtkCardiacRaycastMapper::SetPhaseMemoryBudget(std::size_t bytes) {
   this->Modified();
 }
 
-void vtkCardiacRaycastMapper::SetStreamingPrefetch(bool on) {
-  this->StreamingPrefetch = on;
-  if (this->PhaseTextures) this->PhaseTextures->setPrefetch(on);
+void vtkCardiacRaycastMapper::SetStreamingPrefetch(int mode) {
+  using Prefetch = cardio::PhaseTextureSet::Prefetch;
+  this->StreamingPrefetch =
+      mode == PREFETCH_ALWAYS || mode == PREFETCH_NEVER ? mode : PREFETCH_AUTO;
+  if (this->PhaseTextures)
+    this->PhaseTextures->setPrefetch(this->StreamingPrefetch == PREFETCH_ALWAYS  ? Prefetch::Always
+                                     : this->StreamingPrefetch == PREFETCH_NEVER ? Prefetch::Never
+                                                                                 : Prefetch::Auto);
   this->Modified();
 }
 
@@ -129,7 +134,7 @@ std::string vtkCardiacRaycastMapper::GetPhaseResidency() const {
   if (!set.context()) return "not drawn yet: " + n + " phases";
   if (set.residency() == cardio::PhaseTextureSet::Residency::AllPhases)
     return "all " + n + " phases resident" + budget;
-  const std::string filling = set.prefetch()
+  const std::string filling = set.prefetching()
                                   ? " filled ahead through " +
                                         std::to_string(cardio::PhaseTextureSet::kStagingBuffers) +
                                         " pixel buffers"
@@ -330,7 +335,11 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
              : std::string("none"))
      << "\n"
      << indent << "PhaseResidency: " << this->GetPhaseResidency() << "\n"
-     << indent << "StreamingPrefetch: " << (this->StreamingPrefetch ? "on" : "off") << "\n"
+     << indent << "StreamingPrefetch: "
+     << (this->StreamingPrefetch == PREFETCH_ALWAYS  ? "always"
+         : this->StreamingPrefetch == PREFETCH_NEVER ? "never"
+                                                     : "auto")
+     << "\n"
      << indent << "PerPhaseSkipGrid: " << (this->PerPhaseSkipGrid ? "on" : "off") << "\n"
      << indent << "TemporalInterpolation: " << (this->TemporalInterpolation ? "on" : "off") << "\n"
      << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";

@@ -110,10 +110,15 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   // ring of resident phases is filled ahead of the phase shown (cardio::PhaseTextureSet).
   void SetPhaseMemoryBudget(std::size_t bytes);
   std::size_t GetPhaseMemoryBudget() const { return this->PhaseMemoryBudget; }
-  // A ring is filled ahead through pixel buffers (on, the default) or each phase is uploaded in
-  // the frame that brings it into the ring (off).
-  void SetStreamingPrefetch(bool on);
-  bool GetStreamingPrefetch() const { return this->StreamingPrefetch; }
+  // How a streaming ring is filled (cardio::PhaseTextureSet::Prefetch): ahead through pixel
+  // buffers (ALWAYS), each phase uploaded in the frame that brings it into the ring (NEVER), or
+  // AUTO (default): pixel buffers unless the GL is a CPU rasteriser such as llvmpipe.
+  enum StreamingPrefetchMode { PREFETCH_AUTO = 0, PREFETCH_ALWAYS = 1, PREFETCH_NEVER = 2 };
+  void SetStreamingPrefetch(int mode);
+  int GetStreamingPrefetch() const { return this->StreamingPrefetch; }
+  void SetStreamingPrefetchToAuto() { this->SetStreamingPrefetch(PREFETCH_AUTO); }
+  void SetStreamingPrefetchToAlways() { this->SetStreamingPrefetch(PREFETCH_ALWAYS); }
+  void SetStreamingPrefetchToNever() { this->SetStreamingPrefetch(PREFETCH_NEVER); }
   // Which mode the series is in, e.g. "all 10 phases resident (budget: no GPU memory query)" or
   // "streaming ring of 3 of 10 phases filled ahead through 2 pixel buffers (budget: configured)".
   std::string GetPhaseResidency() const;
@@ -169,5 +174,5 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   double Weight = 0.0;
   std::size_t PhaseMemoryBudget = 0;
   bool PerPhaseSkipGrid = false;
-  bool StreamingPrefetch = true;
+  int StreamingPrefetch = PREFETCH_AUTO;
 };

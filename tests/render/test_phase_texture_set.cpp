@@ -16,6 +16,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextureObject.h>
 #include <vtkVolume.h>
+#include <vtk_glew.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +32,7 @@
 #include "core/Volume.h"
 #include "io/VtkImageConversion.h"
 #include "render/CameraSetup.h"
+#include "render/PhasePrefetcher.h"
 #include "render/PhaseTextureSet.h"
 #include "render/SharedXDisplay.h"
 #include "render/vtkCardiacRaycastMapper.h"
@@ -282,9 +284,10 @@ TEST(PhaseTextureSet, OverBudgetARingFilledAheadDrawsWhatAllPhasesResidentDraw) 
   resident.mapper()->SetPhaseSeries(series);
   ring.mapper()->SetPhaseSeries(series);
   ring.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  ring.mapper()->SetStreamingPrefetchToAlways();
   syncRing.mapper()->SetPhaseSeries(series);
   syncRing.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
-  syncRing.mapper()->SetStreamingPrefetch(false);
+  syncRing.mapper()->SetStreamingPrefetchToNever();
   // Playing forward across the whole cycle and on into the next, blending as the viewer does:
   // each frame through the ring (with or without pixel buffers) must equal the frame with every
   // phase resident.
@@ -323,6 +326,7 @@ TEST(PhaseTextureSet, AJumpOutsideTheRingUploadsTheBracketItNeedsAndDrawsIt) {
   Scene scene;
   scene.mapper()->SetPhaseSeries(series);
   scene.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  scene.mapper()->SetStreamingPrefetchToAlways();
   scene.render();  // phase 0: 0 and 1 uploaded, 2 and 3 staged ahead
   EXPECT_EQ(scene.mapper()->GetSynchronousUploadCount(), 2);
   scene.mapper()->SetCardiacTime((5 + 0.5) / n);  // phases 5 and 6, far from what was staged
@@ -334,6 +338,22 @@ TEST(PhaseTextureSet, AJumpOutsideTheRingUploadsTheBracketItNeedsAndDrawsIt) {
   // Phase 7 joins the ring once its copy has finished; the ring never exceeds the budget.
   EXPECT_GE(scene.mapper()->GetPhaseTextureBytes(), 2 * phaseBytes);
   EXPECT_LE(scene.mapper()->GetPhaseTextureBytes(), 3 * phaseBytes);
+}
+
+TEST(PhaseTextureSet, AutoPrefetchUsesPixelBuffersOnlyWhereTransfersRunBesideTheCpu) {
+  const std::size_t phaseBytes = std::size_t{kSize} * kSize * kSize * 2;
+  Scene scene;
+  scene.mapper()->SetPhaseSeries(beatingSeries(5));
+  scene.mapper()->SetPhaseMemoryBudget(3 * phaseBytes);
+  EXPECT_EQ(scene.mapper()->GetStreamingPrefetch(), vtkCardiacRaycastMapper::PREFETCH_AUTO);
+  scene.render();  // leaves the context current
+  const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const bool beside = PhasePrefetcher::transfersRunBesideTheCpu();
+  if (renderer.find("llvmpipe") != std::string::npos) EXPECT_FALSE(beside) << renderer;
+  const std::string residency = scene.mapper()->GetPhaseResidency();
+  std::cout << "[ phases ] " << renderer << ": " << residency << "\n";
+  EXPECT_EQ(residency.find("filled ahead") != std::string::npos, beside) << residency;
+  EXPECT_EQ(residency.find("uploaded as each phase enters it") != std::string::npos, !beside);
 }
 
 TEST(PhaseTextureSet, InputPathWorksAgainAfterTheSeriesIsRemoved) {
