@@ -203,7 +203,8 @@ nlohmann::json cineJson(const CineRecord& r) {
           {"residency", r.residency},
           {"prefetched_uploads", r.prefetchedUploads},
           {"empty_blocks", r.emptyBlocks},
-          {"rmse_vs_union_grid", r.rmseVsUnionGrid}};
+          {"rmse_vs_union_grid", r.rmseVsUnionGrid},
+          {"rmse_vs_reference", r.rmseVsReference}};
 }
 
 nlohmann::json cineSummaryJson(const CineSummary& s) {
@@ -219,9 +220,9 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
 }
 
 void printCineRow(const CineRecord& r) {
-  std::printf("%-12s %-19s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %6.3f", r.dataset.c_str(),
+  std::printf("%-12s %-19s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %6.3f %6.2f", r.dataset.c_str(),
               r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(), r.msUpload, r.uploads,
-              r.gpuBytes / 1048576.0, r.emptyBlocks);
+              r.gpuBytes / 1048576.0, r.emptyBlocks, r.rmseVsReference);
   if (r.rmseVsUnionGrid >= 0) std::printf("  rmse vs union grid %.3f", r.rmseVsUnionGrid);
   std::printf("\n");
   std::fflush(stdout);
@@ -266,8 +267,8 @@ int runCineBench(const ArgParser& args, bool json) {
   CineSuiteConfig config = CineSuiteConfig::standard(args.has("large"));
   applyCineOverrides(args, config);
   if (!json)
-    std::printf("%-12s %-19s %-8s %6s %9s %8s %9s %7s %10s %6s\n", "dataset", "mapper", "mode",
-                "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "empty");
+    std::printf("%-12s %-19s %-8s %6s %9s %8s %9s %7s %10s %6s %6s\n", "dataset", "mapper", "mode",
+                "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "empty", "rmse");
   const auto records = runCineSuite(
       config,
       [&](const CineRecord& r) {

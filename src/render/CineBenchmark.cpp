@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -17,10 +18,13 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include "core/ImageError.h"
 #include "core/PhaseSeries.h"
+#include "core/TemporalBlend.h"
 #include "io/SeriesLoader.h"
 #include "io/VtkImageConversion.h"
 #include "render/CameraSetup.h"
+#include "render/OffscreenRender.h"
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
@@ -199,6 +203,7 @@ CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool 
   });
   r.uploadsTotal = r.uploads;
   r.gpuBytes = data.phaseBytes;
+  r.lastFrame = pixels(w, config);
   return r;
 }
 
@@ -230,6 +235,7 @@ CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config)
       timeOrbit(w, config, data.series->geometry(), [&](int f, bool) { show(f % data.phases()); });
   r.uploadsTotal = data.phases();
   r.gpuBytes = data.phaseBytes * data.phases();
+  r.lastFrame = pixels(w, config);
   return r;
 }
 
@@ -247,6 +253,48 @@ CineData loadCineData(const BenchmarkDataset& dataset, const std::string& preset
   return data;
 }
 
+// The converged reference (OffscreenRender's "reference": SOFTRC in double at 1/16 voxel) of what
+// a row's last timed frame shows, rendered once per volume shown and kept for the other rows.
+class CineReferences {
+ public:
+  CineReferences(const CineData& data, const CineSuiteConfig& config)
+      : data_(data), config_(config) {
+    request_.mapper = "reference";
+    request_.width = config.width;
+    request_.height = config.height;
+    request_.view.azimuth = 30.0 + 360.0 * (config.frames - 1) / config.frames;
+  }
+
+  // RMSE (0..255) over the footprint of the row's last frame against the reference.
+  double rmse(const CineRecord& r) {
+    const int n = data_.phases();
+    const int k = r.mode == "dynamic" ? (config_.warmup + config_.frames - 1) % n : 0;
+    const bool blend = r.mapper == "hwrc-interpolated";
+    const std::string key = (blend ? "blend " : "phase ") + std::to_string(k);
+    auto found = images_.find(key);
+    if (found == images_.end()) {
+      const Volume& a = data_.series->phase(k).volume;
+      const Volume shown =
+          blend ? temporalBlend(a, data_.series->phase((k + 1) % n).volume, 0.5) : a;
+      found = images_.emplace(key, renderImage(shown, data_.tf, request_).quantized8()).first;
+    }
+    RgbaImage frame(config_.width, config_.height);
+    for (std::size_t p = 0; p < frame.pixelCount(); ++p) {
+      const unsigned char* rgb = &r.lastFrame[3 * p];
+      float* out = &frame.rgba()[4 * p];
+      for (int c = 0; c < 3; ++c) out[c] = rgb[c] / 255.0f;
+      out[3] = rgb[0] || rgb[1] || rgb[2] ? 1.0f : 0.0f;  // in the footprint where it drew
+    }
+    return ImageError::footprint(frame, found->second).rmse;
+  }
+
+ private:
+  const CineData& data_;
+  const CineSuiteConfig& config_;
+  RenderRequest request_;
+  std::map<std::string, RgbaImage> images_;
+};
+
 void validate(const CineSuiteConfig& c) {
   if (c.width < 8 || c.height < 8 || c.width > 8192 || c.height > 8192)
     throw std::invalid_argument("bench 4d: bad window size " + std::to_string(c.width) + "x" +
@@ -263,13 +311,16 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
                                      const std::function<void(const std::string&)>& progress) {
   validate(config);
   std::vector<CineRecord> records;
-  auto keep = [&](CineRecord r) {
-    onRecord(r);
-    records.push_back(std::move(r));
-  };
   for (const auto& dataset : config.datasets) {
     progress("loading " + dataset.name + " (" + dataset.input + ")");
     const CineData data = loadCineData(dataset, config.preset);
+    CineReferences references(data, config);
+    auto keep = [&](CineRecord r) {
+      progress(data.name + ": " + r.mapper + " " + r.mode + " against the reference");
+      r.rmseVsReference = references.rmse(r);
+      onRecord(r);
+      records.push_back(std::move(r));
+    };
     // Dynamic rows carry their upload cost: the same mapper's dynamic ms minus its static ms.
     auto pair = [&](const std::function<CineRecord(bool)>& run, const std::string& what) {
       progress(data.name + ": " + what + " static");

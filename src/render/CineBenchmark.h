@@ -47,6 +47,9 @@ struct CineRecord {
   int prefetchedUploads = 0;    // hwrc: of uploadsTotal, those from pixel buffers filled ahead
   double emptyBlocks = 0;       // hwrc: mean fraction of blocks the skip grid marked empty
   double rmseVsUnionGrid = -1;  // hwrc-phase-grid: last frame against hwrc's (0..255), else -1
+  // The last frame (8-bit, as displayed) against the converged reference of what it shows, RMSE
+  // over the footprint (0..255), as the raycast suite measures.
+  double rmseVsReference = 0;
   std::vector<unsigned char> lastFrame;  // RGB of the last timed frame (not printed)
 
   double fps() const { return ms > 0 ? 1000.0 / ms : 0.0; }

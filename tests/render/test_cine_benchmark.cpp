@@ -59,6 +59,13 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
     EXPECT_EQ(r.frames, 6);
     EXPECT_GT(r.fps(), 0.0) << r.mapper << " " << r.mode;
     EXPECT_GE(r.msUpload, 0.0);
+    // Every row's last frame is measured against the converged reference of what it shows: at
+    // the same step HWRC's pre-integrated segments are nearer to it than VTK's per-sample
+    // opacity.
+    EXPECT_GT(r.rmseVsReference, 0.0) << r.mapper << " " << r.mode;
+    if (r.mapper.rfind("hwrc", 0) == 0)
+      EXPECT_LT(r.rmseVsReference, 0.7 * row(rs, "vtk-swap", r.mode).rmseVsReference)
+          << r.mapper << " " << r.mode;
   }
   // Resident: the 4 phase textures are uploaded once; a new phase per frame only rebinds.
   for (const char* mode : {"static", "dynamic"}) {
