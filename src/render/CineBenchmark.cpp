@@ -34,7 +34,9 @@ namespace cardio {
 CineSuiteConfig CineSuiteConfig::standard(bool large) {
   CineSuiteConfig c;
   c.datasets = {{"phantom10", "phantom:phases=10"}, {"phantom20", "phantom:phases=20"}};
-  if (large) c.datasets.push_back({"phantom512", "phantom:dims=512x512x256,phases=10"});
+  if (!large) return c;
+  c.datasets.push_back({"phantom512", "phantom:dims=512x512x256,phases=10"});
+  c.datasets.push_back({"phantom512x20", "phantom:dims=512x512x256,phases=20"});
   return c;
 }
 

@@ -23,7 +23,8 @@ struct CineSuiteConfig {
   int warmup = 3;   // untimed frames before them
   double step = 0.5;
 
-  // phantom (default size) with 10 and 20 phases; `large` adds 512x512x256 with 10 phases.
+  // phantom (default size) with 10 and 20 phases; `large` adds 512x512x256 with 10 and 20
+  // phases (about 8 GB of memory and 15 minutes on llvmpipe).
   static CineSuiteConfig standard(bool large);
 };
 
