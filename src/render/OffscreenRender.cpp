@@ -13,7 +13,6 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkPixelBufferObject.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -22,6 +21,7 @@
 #include <vtkVolumeProperty.h>
 
 #include "io/VtkImageConversion.h"
+#include "render/FloatTarget.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
 #include "render/vtkTextureSlicerMapper.h"
@@ -71,19 +71,6 @@ RenderResult renderSoftrc(const Volume& volume, const TransferFunction& tf,
 RenderResult renderReference(const Volume& volume, const TransferFunction& tf,
                              const RenderRequest& request) {
   return renderSoftware(volume, tf, request, RaycastSettings::reference());
-}
-
-// The colour of the last frame, read from the float render target (not the 8-bit window), so
-// error measurement sees every mapper's own precision.
-RgbaImage downloadColor(vtkRenderWindow* window, vtkFramebufferPass* target, int w, int h) {
-  window->MakeCurrent();
-  vtkPixelBufferObject* pbo = target->GetColorTexture()->Download();
-  const float* data = static_cast<const float*>(pbo->MapPackedBuffer());
-  RgbaImage image(w, h);
-  std::copy(data, data + 4 * image.pixelCount(), image.rgba().begin());
-  pbo->UnmapPackedBuffer();
-  pbo->Delete();
-  return image;
 }
 
 RgbaImage readWindow(vtkRenderWindow* window, int w, int h) {

@@ -3,7 +3,6 @@
 #include <vtkImageData.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -15,6 +14,7 @@
 
 #include "core/PhaseSeries.h"
 #include "render/PhaseTextureSet.h"
+#include "render/PremultipliedOver.h"
 #include "render/RaycastDepthTexture.h"
 #include "render/RaycastEmptySpace.h"
 #include "render/RaycastGeometry.h"
@@ -243,18 +243,7 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
   if (viewport[2] < 1 || viewport[3] < 1) return;
   this->Depth->capture(window, viewport[0], viewport[1], viewport[2], viewport[3]);
 
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
-  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
-  // Premultiplied over: pixel = C + (1 - A) * what is already there.
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_CULL_FACE);
-  state->vtkglDepthMask(GL_FALSE);
+  const cardio::PremultipliedOver blending(window->GetState());
 
   vtkShaderProgram* program = this->Program->bind(window);
   const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;

@@ -5,7 +5,6 @@
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -15,6 +14,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "render/PremultipliedOver.h"
 #include "render/RaycastDepthTexture.h"
 #include "render/RaycastGeometry.h"
 #include "render/RaycastTransferTables.h"
@@ -118,19 +118,9 @@ void vtkTextureSlicerMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkI
                                       {view[0], view[1], view[2]}, sliceMm);
   this->SliceCount = slices.planeCount();
 
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
-  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
-  // Back to front, premultiplied: pixel = C_slice + (1 - A_slice) * what is behind it.
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  // The rays stop at the opaque depth copy; slices are ordered by the CPU, not the depth test.
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_CULL_FACE);
-  state->vtkglDepthMask(GL_FALSE);
+  // Back to front, each slice over what is behind it; the CPU orders the slices, not the depth
+  // test.
+  const cardio::PremultipliedOver blending(window->GetState());
 
   vtkShaderProgram* program = this->Program->bind(window);
   vtkTextureObject* textures[4] = {this->VolumeTexture->texture(), this->Tables->preIntegrated(),

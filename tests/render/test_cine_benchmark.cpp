@@ -63,9 +63,10 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
     // the same step HWRC's pre-integrated segments are nearer to it than VTK's per-sample
     // opacity.
     EXPECT_GT(r.rmseVsReference, 0.0) << r.mapper << " " << r.mode;
-    if (r.mapper.rfind("hwrc", 0) == 0)
+    if (r.mapper.rfind("hwrc", 0) == 0) {
       EXPECT_LT(r.rmseVsReference, 0.7 * row(rs, "vtk-swap", r.mode).rmseVsReference)
           << r.mapper << " " << r.mode;
+    }
   }
   // Resident: the 4 phase textures are uploaded once; a new phase per frame only rebinds.
   for (const char* mode : {"static", "dynamic"}) {

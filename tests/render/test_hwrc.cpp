@@ -30,6 +30,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/ImageError.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
 #include "io/VtkImageConversion.h"
@@ -91,23 +92,9 @@ Mat3 obliqueDirection() {
 
 TransferFunction cardiacTf() { return TransferFunction::preset("cardiac"); }
 
-double rmse255(const RgbaImage& a, const RgbaImage& b) {
-  double sum = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch) {
-      const double d = 255.0 * (a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
-      sum += d * d;
-    }
-  return std::sqrt(sum / (3.0 * a.pixelCount()));
-}
+double rmse255(const RgbaImage& a, const RgbaImage& b) { return ImageError::whole(a, b).rmse; }
 
-double maxDiff255(const RgbaImage& a, const RgbaImage& b) {
-  double m = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch)
-      m = std::max(m, 255.0 * std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]));
-  return m;
-}
+double maxDiff255(const RgbaImage& a, const RgbaImage& b) { return ImageError::whole(a, b).maxAbs; }
 
 RgbaImage quantized(RgbaImage image) {
   for (float& v : image.rgba()) v = std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;

@@ -9,7 +9,6 @@
 #include <vtkFramebufferPass.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPixelBufferObject.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -25,6 +24,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/ImageError.h"
 #include "core/PhaseSeries.h"
 #include "core/RgbaImage.h"
 #include "core/TemporalBlend.h"
@@ -32,6 +32,7 @@
 #include "core/Volume.h"
 #include "io/VtkImageConversion.h"
 #include "render/CameraSetup.h"
+#include "render/FloatTarget.h"
 #include "render/PhasePrefetcher.h"
 #include "render/PhaseTextureSet.h"
 #include "render/SharedXDisplay.h"
@@ -85,15 +86,7 @@ PhaseSeries beatingSeries(int phases) {
 // What the shader's blend gives, rounded to int16: the volume to compare a blended frame with.
 Volume blended(const Volume& a, const Volume& b, double w) { return temporalBlend(a, b, w); }
 
-double rmse255(const RgbaImage& a, const RgbaImage& b) {
-  double sum = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch) {
-      const double d = 255.0 * (a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
-      sum += d * d;
-    }
-  return std::sqrt(sum / (3.0 * a.pixelCount()));
-}
+double rmse255(const RgbaImage& a, const RgbaImage& b) { return ImageError::whole(a, b).rmse; }
 
 void report(const std::string& what, double value) {
   std::cout << "[ phases ] " << ::testing::UnitTest::GetInstance()->current_test_info()->name()
@@ -136,14 +129,7 @@ class Scene {
   RgbaImage render() {
     window_->Render();
     EXPECT_EQ(mapper_->GetLastError(), "");
-    window_->MakeCurrent();
-    vtkPixelBufferObject* pbo = target_->GetColorTexture()->Download();
-    const float* data = static_cast<const float*>(pbo->MapPackedBuffer());
-    RgbaImage out(kPixels, kPixels);
-    std::copy(data, data + 4 * out.pixelCount(), out.rgba().begin());
-    pbo->UnmapPackedBuffer();
-    pbo->Delete();
-    return out;
+    return downloadColor(window_, target_, kPixels, kPixels);
   }
 
  private:
@@ -349,7 +335,9 @@ TEST(PhaseTextureSet, AutoPrefetchUsesPixelBuffersOnlyWhereTransfersRunBesideThe
   scene.render();  // leaves the context current
   const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const bool beside = PhasePrefetcher::transfersRunBesideTheCpu();
-  if (renderer.find("llvmpipe") != std::string::npos) EXPECT_FALSE(beside) << renderer;
+  if (renderer.find("llvmpipe") != std::string::npos) {
+    EXPECT_FALSE(beside) << renderer;
+  }
   const std::string residency = scene.mapper()->GetPhaseResidency();
   std::cout << "[ phases ] " << renderer << ": " << residency << "\n";
   EXPECT_EQ(residency.find("filled ahead") != std::string::npos, beside) << residency;

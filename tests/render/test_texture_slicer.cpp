@@ -9,7 +9,6 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkPixelBufferObject.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkTextureObject.h>
@@ -21,10 +20,12 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/ImageError.h"
 #include "core/HeartPhantom.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
 #include "io/VtkImageConversion.h"
+#include "render/FloatTarget.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
 #include "render/SharedXDisplay.h"
@@ -87,15 +88,7 @@ RenderRequest request(const std::string& mapper, double step, const ViewSpec& vi
   return r;
 }
 
-double rmse255(const RgbaImage& a, const RgbaImage& b) {
-  double sum = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch) {
-      const double d = 255.0 * (a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
-      sum += d * d;
-    }
-  return std::sqrt(sum / (3.0 * a.pixelCount()));
-}
+double rmse255(const RgbaImage& a, const RgbaImage& b) { return ImageError::whole(a, b).rmse; }
 
 // Fraction of pixels where the volume is seen (alpha above 1/255).
 double coverage(const RgbaImage& image) {
@@ -297,13 +290,7 @@ TEST(TextureSlicer, CameraInsideTheVolumeMatchesSoftrc) {
   window->AddRenderer(renderer);
   window->Render();
   ASSERT_EQ(mapper->GetLastError(), "");
-  window->MakeCurrent();
-  vtkPixelBufferObject* pbo = target->GetColorTexture()->Download();
-  const float* data = static_cast<const float*>(pbo->MapPackedBuffer());
-  RgbaImage sliced(kSize, kSize);
-  std::copy(data, data + 4 * sliced.pixelCount(), sliced.rgba().begin());
-  pbo->UnmapPackedBuffer();
-  pbo->Delete();
+  const RgbaImage sliced = downloadColor(window, target, kSize, kSize);
 
   RaycastSettings settings;
   settings.stepVoxels = 0.25;
