@@ -16,7 +16,9 @@
 // slot of the phase that just left the ring. Playing forward, the frame that shows a phase finds
 // it resident; only a jump (or playing faster than a copy takes) uploads synchronously the
 // bracketing pair it needs, and those uploads are counted. The staging buffers are driver (host)
-// memory and not part of the texture budget.
+// memory and not part of the texture budget. On a CPU rasteriser (llvmpipe), where a texture is
+// host memory and staging only adds a copy, the default (Prefetch::Auto) uploads each phase
+// directly in the frame that brings it into the ring, still C - 1 frames before it is shown.
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
