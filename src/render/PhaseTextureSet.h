@@ -106,7 +106,6 @@ class PhaseTextureSet {
 
   enum class SkipGrid { Union, PerPhase };
   void setSkipGrid(SkipGrid grid) { skipGrid_ = grid; }
-  SkipGrid skipGrid() const { return skipGrid_; }
   // Makes the flags of a frame that blends phase `first` with `second` (second == first for one
   // phase) current: classified and uploaded once per transfer function (`tfTime`) and context,
   // then reused; `huMargin` as in EmptySpaceGrid::classify.
