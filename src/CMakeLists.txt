@@ -1,4 +1,5 @@
-# One library per pipeline stage; arrows point one way: core <- ecg, io <- render <- app, gui.
+# One library per pipeline stage; arrows point one way: core <- ecg, io <- render <- bench <- app,
+# gui.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(cardio_core STATIC ${CORE_SOURCES})
 target_include_directories(cardio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,3 +24,11 @@ target_link_libraries(cardio_render PUBLIC cardio_core cardio_io
 vtk_module_autoinit(TARGETS cardio_render MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
+
+# Benchmark drivers, tables and plots: above render, so the engine never depends on them.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+add_library(cardio_bench STATIC ${BENCH_SOURCES})
+target_link_libraries(cardio_bench PUBLIC cardio_render)
+vtk_module_autoinit(TARGETS cardio_bench MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
+  VTK::RenderingFreeType)

@@ -20,6 +20,7 @@ cardio_test_suite(core cardio_core)
 cardio_test_suite(ecg cardio_ecg)
 cardio_test_suite(io cardio_io)
 cardio_test_suite(render cardio_render)
+cardio_test_suite(bench cardio_bench)
 cardio_test_suite(app cardio_io)
 # The app suite and the render command tests run the cardio4d binary itself.
 add_dependencies(test_app cardio4d)

@@ -10,10 +10,10 @@
 
 #include "ArgParser.h"
 #include "Command.h"
-#include "render/BenchmarkPlot.h"
-#include "render/CineBenchmark.h"
-#include "render/InterpolationBenchmark.h"
-#include "render/RaycastBenchmark.h"
+#include "bench/BenchmarkPlot.h"
+#include "bench/CineBenchmark.h"
+#include "bench/InterpolationBenchmark.h"
+#include "bench/RaycastBenchmark.h"
 
 namespace cardio {
 namespace {

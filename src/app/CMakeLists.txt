@@ -1,6 +1,6 @@
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cardio4d ${APP_SOURCES})
-target_link_libraries(cardio4d PRIVATE cardio_render cardio_io cardio_ecg cardio_core)
+target_link_libraries(cardio4d PRIVATE cardio_bench cardio_render cardio_io cardio_ecg cardio_core)
 if(CARDIO4D_BUILD_GUI)
   target_link_libraries(cardio4d PRIVATE cardio_gui)
   target_compile_definitions(cardio4d PRIVATE CARDIO4D_HAVE_GUI=1)

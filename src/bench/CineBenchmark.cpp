@@ -1,4 +1,4 @@
-#include "render/CineBenchmark.h"
+#include "bench/CineBenchmark.h"
 
 #include <algorithm>
 #include <chrono>

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "render/RaycastBenchmark.h"
+#include "bench/RaycastBenchmark.h"
 
 namespace cardio {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/BenchmarkRecord.h"
+#include "bench/BenchmarkRecord.h"
 
 namespace cardio {
 

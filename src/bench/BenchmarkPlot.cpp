@@ -1,4 +1,4 @@
-#include "render/BenchmarkPlot.h"
+#include "bench/BenchmarkPlot.h"
 
 #include "render/SharedXDisplay.h"
 

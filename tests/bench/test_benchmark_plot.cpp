@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "render/BenchmarkPlot.h"
+#include "bench/BenchmarkPlot.h"
 
 using namespace cardio;
 

@@ -19,7 +19,7 @@
 #include "io/SeriesLoader.h"
 #include "io/VtkImageConversion.h"
 #include "render/CameraSetup.h"
-#include "render/CineBenchmark.h"
+#include "bench/CineBenchmark.h"
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"

@@ -1,4 +1,4 @@
-#include "render/InterpolationBenchmark.h"
+#include "bench/InterpolationBenchmark.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "io/ImageFile.h"
-#include "render/InterpolationBenchmark.h"
+#include "bench/InterpolationBenchmark.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/BenchmarkRecord.h"
+#include "bench/BenchmarkRecord.h"
 
 using namespace cardio;
 

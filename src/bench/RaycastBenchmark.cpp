@@ -1,4 +1,4 @@
-#include "render/RaycastBenchmark.h"
+#include "bench/RaycastBenchmark.h"
 
 #include <algorithm>
 #include <cmath>

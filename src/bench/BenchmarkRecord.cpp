@@ -1,4 +1,4 @@
-#include "core/BenchmarkRecord.h"
+#include "bench/BenchmarkRecord.h"
 
 #include <algorithm>
 #include <cmath>
