@@ -6,6 +6,7 @@
 // on a uniform is not free everywhere (llvmpipe runs both sides of it, masked).
 #include "common.glsl"
 #include "ray_setup.glsl"
+#include "cropping.glsl"
 #include "jitter.glsl"
 #include "sampling.glsl"
 #include "transfer_function.glsl"
@@ -27,8 +28,8 @@ int lastPointBefore(Ray ray, float t, float j) {
   return regularPoint(ray, k, j) > t ? k - 1 : k;
 }
 
-vec4 composite(Ray ray, float j) {
-  vec4 accumulated = vec4(0.0);
+// Composites [ray.tEnter, ray.tExit] behind what `accumulated` already holds.
+void composite(Ray ray, float j, inout vec4 accumulated) {
   float tFront = ray.tEnter;
   float huFront = sampleHu(pointAt(ray, tFront));
 #if SKIP_EMPTY
@@ -67,7 +68,6 @@ vec4 composite(Ray ray, float j) {
     tFront = tBack;
     huFront = huBack;
   }
-  return accumulated;
 }
 
 float projectedHu(Ray ray, float j, bool maximum) {
@@ -86,10 +86,26 @@ void main() {
   // An empty or zero-length interval is a miss (so a one-voxel-thick box is never hit).
   if (!(ray.tExit > ray.tEnter)) discard;
   float j = jitterOffset(gl_FragCoord.xy);
+  // Cropping keeps up to 4 pieces of the ray; each restarts the sample schedule at its entry.
+  vec2 pieces[MAX_CROPPED_PIECES];
+  int count = croppedIntervals(ray, pieces);
 #if BLEND_MODE == 0
-  vec4 pixel = composite(ray, j);
+  vec4 pixel = vec4(0.0);
+  for (int p = 0; p < count && pixel.a < earlyRayTermination; ++p) {
+    ray.tEnter = pieces[p].x;
+    ray.tExit = pieces[p].y;
+    composite(ray, j, pixel);
+  }
 #else
-  vec4 pixel = intensityProjectionPixel(projectedHu(ray, j, BLEND_MODE == 1));
+  if (count == 0) discard;
+  float hu = BLEND_MODE == 1 ? -3.4e38 : 3.4e38;
+  for (int p = 0; p < count; ++p) {
+    ray.tEnter = pieces[p].x;
+    ray.tExit = pieces[p].y;
+    float piece = projectedHu(ray, j, BLEND_MODE == 1);
+    hu = BLEND_MODE == 1 ? max(hu, piece) : min(hu, piece);
+  }
+  vec4 pixel = intensityProjectionPixel(hu);
 #endif
   if (pixel.a == 0.0) discard;  // nothing seen: the background stays exactly as it is
   fragOutput0 = pixel;

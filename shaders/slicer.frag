@@ -6,6 +6,7 @@
 // at the ray's exit and the first slab inside also covers the piece from the ray's entry.
 #include "common.glsl"
 #include "ray_setup.glsl"
+#include "cropping.glsl"
 #include "sampling.glsl"
 #include "transfer_function.glsl"
 #include "compositing.glsl"
@@ -37,6 +38,11 @@ vec4 betweenPlanes(Ray ray, vec3 nearWorld, float t) {
 void main() {
   Ray ray = pixelRay(gl_FragCoord.xy);
   if (!(ray.tExit > ray.tEnter)) discard;
+  // The mapper allows only croppings that keep one box of regions: at most one piece per ray.
+  vec2 pieces[MAX_CROPPED_PIECES];
+  if (croppedIntervals(ray, pieces) == 0) discard;
+  ray.tEnter = pieces[0].x;
+  ray.tExit = pieces[0].y;
   vec3 nearWorld = unproject(pixelNdc(gl_FragCoord.xy), -1.0);
   float t = dot(slicePoint - nearWorld, ray.directionWorld);
   if (boxFaces == 1) {

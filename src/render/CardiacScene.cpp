@@ -274,11 +274,19 @@ void CardiacScene::setCropToHeart(bool crop) {
 }
 
 void CardiacScene::applyCropping() {
-  // vtkVolumeMapper's planes are in volume coordinates: origin + spacing * index.
-  double planes[6];
-  const double* origin = phases_[0]->GetOrigin();
-  const double* spacing = phases_[0]->GetSpacing();
-  for (int i = 0; i < 6; ++i) planes[i] = origin[i / 2] + spacing[i / 2] * heartCropIndex_[i];
+  // vtkVolumeMapper's planes are in data coordinates: the voxel box's corners through the
+  // direction matrix (the same box for the axis-aligned directions scanners write).
+  const VolumeGeometry& g = series_->geometry();
+  double planes[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p = g.voxelToWorld({double(heartCropIndex_[corner & 1]),
+                                   double(heartCropIndex_[2 + ((corner >> 1) & 1)]),
+                                   double(heartCropIndex_[4 + ((corner >> 2) & 1)])});
+    for (int a = 0; a < 3; ++a) {
+      planes[2 * a] = std::min(planes[2 * a], p[a]);
+      planes[2 * a + 1] = std::max(planes[2 * a + 1], p[a]);
+    }
+  }
   for (vtkVolumeMapper* m :
        {static_cast<vtkVolumeMapper*>(hwrc_), static_cast<vtkVolumeMapper*>(vtkGpu_)}) {
     m->SetCropping(cropToHeart_);

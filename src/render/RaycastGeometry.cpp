@@ -5,7 +5,6 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkVolume.h>
-#include <vtkVolumeMapper.h>
 
 #include <algorithm>
 #include <limits>
@@ -14,7 +13,7 @@ namespace cardio {
 
 namespace {
 // index -> data: origin + direction * spacing * (index + extent start).
-void indexToData(vtkImageData* image, vtkMatrix4x4* out) {
+void indexToDataMatrix(vtkImageData* image, vtkMatrix4x4* out) {
   const double* origin = image->GetOrigin();
   const double* spacing = image->GetSpacing();
   const int* extent = image->GetExtent();
@@ -34,7 +33,9 @@ void indexToData(vtkImageData* image, vtkMatrix4x4* out) {
 
 RaycastGeometry::RaycastGeometry(vtkImageData* image, vtkVolume* prop) {
   vtkNew<vtkMatrix4x4> data;
-  indexToData(image, data);
+  indexToDataMatrix(image, data);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) indexToData_[4 * r + c] = data->GetElement(r, c);
   vtkNew<vtkMatrix4x4> world;
   if (prop)
     vtkMatrix4x4::Multiply4x4(prop->GetMatrix(), data, world);
@@ -55,7 +56,7 @@ RaycastGeometry::Matrix4 RaycastGeometry::worldToIndex() const {
 
 void RaycastGeometry::dataBounds(vtkImageData* image, double bounds[6]) {
   vtkNew<vtkMatrix4x4> m;
-  indexToData(image, m);
+  indexToDataMatrix(image, m);
   int dims[3];
   image->GetDimensions(dims);
   for (int a = 0; a < 3; ++a) {
@@ -74,22 +75,10 @@ void RaycastGeometry::dataBounds(vtkImageData* image, double bounds[6]) {
   }
 }
 
-void RaycastGeometry::box(vtkVolumeMapper* mapper, vtkImageData* image, double low[3],
-                          double high[3]) const {
+void RaycastGeometry::box(double low[3], double high[3]) const {
   for (int a = 0; a < 3; ++a) {
     low[a] = 0.0;
     high[a] = dimensions_[a] - 1.0;
-  }
-  if (!mapper->GetCropping()) return;
-  const double* planes = mapper->GetCroppingRegionPlanes();
-  const double* origin = image->GetOrigin();
-  const double* spacing = image->GetSpacing();
-  const int* extent = image->GetExtent();
-  for (int a = 0; a < 3; ++a) {
-    const double i0 = (planes[2 * a] - origin[a]) / spacing[a] - extent[2 * a];
-    const double i1 = (planes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a];
-    low[a] = std::max(low[a], std::min(i0, i1));
-    high[a] = std::min(high[a], std::max(i0, i1));
   }
 }
 

@@ -7,7 +7,8 @@
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 
-#include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "core/EmptySpaceGrid.h"
 #include "render/RaycastGeometry.h"
@@ -59,20 +60,30 @@ void RaycastUniforms::setVolume(const RaycastGeometry& geometry, const double bo
 }
 
 void RaycastUniforms::setClipping(vtkPlaneCollection* planes) {
-  float equations[6][4] = {};
-  int count = 0;
-  if (planes) {
-    count = std::min(planes->GetNumberOfItems(), 6);
-    for (int p = 0; p < count; ++p) {
-      vtkPlane* plane = planes->GetItem(p);
-      const double* n = plane->GetNormal();
-      const double* o = plane->GetOrigin();
-      for (int a = 0; a < 3; ++a) equations[p][a] = static_cast<float>(n[a]);
-      equations[p][3] = static_cast<float>(-(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
-    }
+  float equations[kMaxClippingPlanes][4] = {};
+  const int count = planes ? planes->GetNumberOfItems() : 0;
+  if (count > kMaxClippingPlanes)
+    throw std::invalid_argument(std::to_string(count) + " clipping planes given, at most " +
+                                std::to_string(kMaxClippingPlanes) + " are supported");
+  for (int p = 0; p < count; ++p) {
+    vtkPlane* plane = planes->GetItem(p);
+    const double* n = plane->GetNormal();
+    const double* o = plane->GetOrigin();
+    for (int a = 0; a < 3; ++a) equations[p][a] = static_cast<float>(n[a]);
+    equations[p][3] = static_cast<float>(-(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
   }
   program_->SetUniformi("clipPlaneCount", count);
-  program_->SetUniform4fv("clipPlanes", 6, equations);
+  program_->SetUniform4fv("clipPlanes", kMaxClippingPlanes, equations);
+}
+
+void RaycastUniforms::setCropping(const std::optional<CroppingRegions>& cropping,
+                                  const std::array<double, 16>& indexToData) {
+  program_->SetUniformi("croppingEnabled", cropping ? 1 : 0);
+  if (!cropping) return;
+  program_->SetUniformi("croppingFlags", cropping->flags());
+  program_->SetUniform3f("croppingLow", cropping->low().data());
+  program_->SetUniform3f("croppingHigh", cropping->high().data());
+  setMatrix("indexToData", indexToData);
 }
 
 void RaycastUniforms::setSampling(const RaycastSampling& s) {

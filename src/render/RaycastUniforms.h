@@ -1,8 +1,11 @@
 #pragma once
 // The per-frame uniforms of HWRC's raycast program: camera (inverse composite projection and
-// viewport), volume placement (world -> index matrix, box, dimensions), clipping planes and
-// sampling settings. Matrices are formed in double and handed to GLSL column-major.
+// viewport), volume placement (world -> index matrix, box, dimensions), clipping planes, cropping
+// regions and sampling settings. Matrices are formed in double and handed to GLSL column-major.
 #include <array>
+#include <optional>
+
+#include "core/CroppingRegions.h"
 
 class vtkPlaneCollection;
 class vtkRenderer;
@@ -28,8 +31,14 @@ class RaycastUniforms {
   void setCamera(vtkRenderer* renderer, const std::array<int, 4>& viewport);
   void setVolume(const RaycastGeometry& geometry, const double boxLow[3], const double boxHigh[3],
                  const std::array<int, 3>& blockCounts);
-  // World-space planes; at most 6 are used (VTK's limit for mappers).
+  // The most clipping planes the shaders hold (VTK's own mappers take 6).
+  static constexpr int kMaxClippingPlanes = 16;
+  // World-space planes; throws std::invalid_argument naming the count when there are more than
+  // kMaxClippingPlanes (the mappers refuse such a frame before drawing it).
   void setClipping(vtkPlaneCollection* planes);
+  // The cropping regions (none: no cropping) and the volume's index -> data matrix.
+  void setCropping(const std::optional<CroppingRegions>& cropping,
+                   const std::array<double, 16>& indexToData);
   void setSampling(const RaycastSampling& sampling);
   // Texture units of the samplers.
   void setTextureUnits(int volume, int preIntegrated, int classification, int depth, int blocks);

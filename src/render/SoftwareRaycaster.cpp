@@ -90,9 +90,10 @@ struct RayKernel {
     return s;
   }
 
-  // Front-to-back compositing of pre-integrated segments (eq. 7-8). Returns C and A.
+  // Front-to-back compositing of pre-integrated segments (eq. 7-8) behind the C and A that
+  // `acc` holds; returns them there.
   void composite(const Real* entry, const Real* dir, const Real* invDir, Real length, Real step,
-                 Real jitter, Real threshold, Real out[4]) const {
+                 Real jitter, Real threshold, Real acc[4]) const {
     auto pointAt = [&](long i) { return i == 0 ? Real(0) : (Real(i - 1) + jitter) * step; };
     auto place = [&](Real s, Real* p) {
       for (int a = 0; a < 3; ++a) p[a] = entry[a] + dir[a] * s;
@@ -109,7 +110,7 @@ struct RayKernel {
       }
       return blockEmpty;
     };
-    Real r = 0, g = 0, b = 0, A = 0;
+    Real r = acc[0], g = acc[1], b = acc[2], A = acc[3];
     long i = 0;
     Real sFront = 0, front[3] = {entry[0], entry[1], entry[2]};
     TableCoord cFront{0, 0, 0};
@@ -167,10 +168,10 @@ struct RayKernel {
       std::copy(back, back + 3, front);
       emptyFront = emptyBack;
     }
-    out[0] = r;
-    out[1] = g;
-    out[2] = b;
-    out[3] = A;
+    acc[0] = r;
+    acc[1] = g;
+    acc[2] = b;
+    acc[3] = A;
   }
 
   // Largest (or smallest) trilinear HU over the ray's sample points.
@@ -308,32 +309,53 @@ void SoftwareRaycaster::renderTiles(const RayCamera& camera, const RaycastSettin
       const float d = settings.depth[static_cast<std::size_t>(py) * W + px];
       if (d < 1.0f) span.exit = std::min(span.exit, camera.depthDistance(px, py, d));
     }
-    if (span.empty()) {
+    CroppingRegions::Intervals pieces;
+    int count = 0;
+    if (!span.empty() && settings.cropping)
+      count = settings.cropping->keptIntervals(ray.origin, ray.direction, span.enter, span.exit,
+                                               pieces);
+    else if (!span.empty())
+      pieces[count++] = {span.enter, span.exit};
+    if (count == 0) {
       out[0] = float(bg[0]), out[1] = float(bg[1]), out[2] = float(bg[2]), out[3] = 0.0f;
       return;
     }
-    // The ray in index space, once: entry point and the index-space step per world mm.
+    // The ray in index space, once: its origin and the index-space step per world mm.
     const Vec3 o = g.worldToVoxel(ray.origin);
-    Real entry[3], dir[3], invDir[3];
+    double step[3];
+    Real dir[3], invDir[3];
     for (int a = 0; a < 3; ++a) {
       double d = 0;
       for (int r = 0; r < 3; ++r) d += g.direction[r][a] * ray.direction[r];
       d /= g.spacing[a];
-      entry[a] = Real(o[a] + d * span.enter);
+      step[a] = d;
       dir[a] = Real(d);
       invDir[a] = dir[a] != 0 ? Real(1) / dir[a] : std::numeric_limits<Real>::infinity();
     }
-    const Real length = Real(span.exit - span.enter);
+    auto entryOf = [&](const CroppingRegions::Interval& piece, Real entry[3]) {
+      for (int a = 0; a < 3; ++a) entry[a] = Real(o[a] + step[a] * piece.enter);
+      return Real(piece.exit - piece.enter);
+    };
     const Real jitter = settings.jitter ? Real(jitterOffset(px, py)) : Real(0);
+    Real entry[3];
     if (settings.blend == BlendMode::Composite) {
-      Real c[4];
-      k.composite(entry, dir, invDir, length, Real(stepMm), jitter, Real(settings.earlyTermination),
-                  c);
+      Real c[4] = {0, 0, 0, 0};
+      const Real threshold = Real(settings.earlyTermination);
+      for (int p = 0; p < count && c[3] < threshold; ++p) {
+        const Real length = entryOf(pieces[p], entry);
+        k.composite(entry, dir, invDir, length, Real(stepMm), jitter, threshold, c);
+      }
       for (int ch = 0; ch < 3; ++ch) out[ch] = float(c[ch] + (1 - c[3]) * Real(bg[ch]));
       out[3] = float(c[3]);
     } else {
-      const double m =
-          k.extremum(entry, dir, length, Real(stepMm), jitter, settings.blend == BlendMode::Mip);
+      const bool maximum = settings.blend == BlendMode::Mip;
+      double m = maximum ? -std::numeric_limits<double>::infinity()
+                         : std::numeric_limits<double>::infinity();
+      for (int p = 0; p < count; ++p) {
+        const Real length = entryOf(pieces[p], entry);
+        const double piece = k.extremum(entry, dir, length, Real(stepMm), jitter, maximum);
+        m = maximum ? std::max(m, piece) : std::min(m, piece);
+      }
       const double a = tf_.opacity(m);
       const Rgb c = tf_.color(m);
       for (int ch = 0; ch < 3; ++ch) out[ch] = float(c[ch] * a + (1 - a) * bg[ch]);

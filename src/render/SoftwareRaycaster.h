@@ -1,12 +1,15 @@
 #pragma once
 // SOFTRC: the CPU raycaster of RENDERING.md (paper 3.2-3.3, eq. 6-8): trilinear samples in index
 // space, pre-integrated (front, back) segments, front-to-back compositing with early ray
-// termination, jittered ray start, min/max-block empty-space skipping, MIP and MinIP. It is the
+// termination, jittered ray start, min/max-block empty-space skipping, MIP and MinIP, VTK's
+// cropping regions (cut per ray, as HWRC's shaders/cropping.glsl does). It is the
 // fallback renderer and, in double precision at 1/16 voxel, the converged reference that every
 // other renderer is measured against.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/CroppingRegions.h"
 #include "core/RaycastDefaults.h"
 #include "core/EmptySpaceGrid.h"
 #include "core/PreIntegrationTable.h"
@@ -35,6 +38,10 @@ struct RaycastSettings {
   // Window depth in [0, 1] per pixel (row 0 at the bottom) of opaque geometry drawn before the
   // volume; rays stop there. Empty for none; 1.0 where nothing was drawn.
   std::vector<float> depth;
+  // vtkVolumeMapper's cropping (planes in the volume's data coordinates, which are SOFTRC's world
+  // coordinates, and the 27 region flags); none: no cropping. Each kept piece of a ray restarts
+  // the sample schedule at its entry, like HWRC.
+  std::optional<CroppingRegions> cropping;
   int threads = 0;  // 0: std::thread::hardware_concurrency()
 
   // Double precision, 1/16 voxel, no early termination, no jitter, no skipping.

@@ -270,13 +270,14 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
 
   const cardio::RaycastGeometry geometry(image, volume);
   double low[3], high[3];
-  geometry.box(this, image, low, high);
+  geometry.box(low, high);
   const std::array<int, 3> blocks = !skip                 ? std::array<int, 3>{1, 1, 1}
                                     : this->PhaseTextures ? this->PhaseTextures->blockCounts()
                                                           : this->EmptySpace->grid()->blockCounts();
   uniforms.setCamera(renderer, viewport);
   uniforms.setVolume(geometry, low, high, blocks);
   uniforms.setClipping(this->GetClippingPlanes());
+  uniforms.setCropping(this->FrameCropping, geometry.indexToData());
   vtkVolumeProperty* property = volume->GetProperty();
   uniforms.setSampling({this->SampleStep * geometry.smallestSpacing(),
                         this->EarlyRayTermination,

@@ -5,7 +5,14 @@
 #include <vtkMath.h>
 #include <vtkPointData.h>
 
+#include <vtkPlaneCollection.h>
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
 #include "render/RaycastGeometry.h"
+#include "render/RaycastUniforms.h"
 #include "render/RenderTarget.h"
 
 vtkCardiacVolumeMapper::vtkCardiacVolumeMapper() { this->TransferFunctionTime.Modified(); }
@@ -47,10 +54,31 @@ void vtkCardiacVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* volume) {
     return;
   }
   vtkImageData* image = this->ValidatedInput();
-  if (!image) return;
+  if (!image || !this->ValidateCuts()) return;
   if (!this->PrepareResources(window, image)) return;
   this->Draw(renderer, volume, image);
   this->LastError.clear();
+}
+
+bool vtkCardiacVolumeMapper::ValidateCuts() {
+  const int planes = this->ClippingPlanes ? this->ClippingPlanes->GetNumberOfItems() : 0;
+  if (planes > cardio::RaycastUniforms::kMaxClippingPlanes) {
+    this->Fail(std::string(this->MapperName()) + ": " + std::to_string(planes) +
+               " clipping planes given, at most " +
+               std::to_string(cardio::RaycastUniforms::kMaxClippingPlanes) + " are supported");
+    return false;
+  }
+  this->FrameCropping.reset();
+  if (!this->Cropping) return true;
+  std::array<double, 6> regionPlanes;
+  std::copy(this->CroppingRegionPlanes, this->CroppingRegionPlanes + 6, regionPlanes.begin());
+  try {
+    this->FrameCropping.emplace(regionPlanes, this->CroppingRegionFlags);
+  } catch (const std::invalid_argument& e) {
+    this->Fail(std::string(this->MapperName()) + ": " + e.what());
+    return false;
+  }
+  return this->SupportsCropping(*this->FrameCropping);
 }
 
 double* vtkCardiacVolumeMapper::GetBounds() {

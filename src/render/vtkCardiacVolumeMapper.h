@@ -2,11 +2,15 @@
 // What our two volume mappers (HWRC raycasting, 3DTM slicing) share: the cardio transfer
 // function they take instead of the vtkVolumeProperty's, the int16 HU image input, the bounds
 // of its box of voxel centres, the reason the last frame drew nothing, and the order of a frame:
-// check the render target, validate the input, prepare the GL resources, draw.
+// check the render target, validate the input, the clipping planes (at most 16) and the cropping
+// (vtkVolumeMapper's region planes, in data coordinates, and its 27 region flags), prepare the GL
+// resources, draw.
 #include <vtkVolumeMapper.h>
 
+#include <optional>
 #include <string>
 
+#include "core/CroppingRegions.h"
 #include "core/TransferFunction.h"
 
 class vtkOpenGLRenderWindow;
@@ -47,6 +51,8 @@ class vtkCardiacVolumeMapper : public vtkVolumeMapper {
   virtual void BeginFrame() {}
   // The image to draw, or null after Fail().
   virtual vtkImageData* ValidatedInput() = 0;
+  // Whether this mapper draws `cropping`; false after Fail() saying why not.
+  virtual bool SupportsCropping(const cardio::CroppingRegions&) { return true; }
   // Uploads what changed; false after Fail().
   virtual bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) = 0;
   virtual void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) = 0;
@@ -54,8 +60,14 @@ class vtkCardiacVolumeMapper : public vtkVolumeMapper {
   cardio::TransferFunction TransferFunction;
   vtkTimeStamp TransferFunctionTime;
   std::string LastError;
+  // This frame's cropping regions; none when Cropping is off.
+  std::optional<cardio::CroppingRegions> FrameCropping;
 
  private:
+  // Sets FrameCropping; false after Fail() for unusable planes or flags, an unsupported
+  // cropping or too many clipping planes.
+  bool ValidateCuts();
+
   vtkCardiacVolumeMapper(const vtkCardiacVolumeMapper&) = delete;
   void operator=(const vtkCardiacVolumeMapper&) = delete;
 };

@@ -12,6 +12,7 @@
 #include <vtk_glew.h>
 
 #include <array>
+#include <sstream>
 #include <stdexcept>
 
 #include "render/PremultipliedOver.h"
@@ -45,6 +46,17 @@ vtkImageData* vtkTextureSlicerMapper::ValidatedInput() {
     return nullptr;
   }
   return image;
+}
+
+bool vtkTextureSlicerMapper::SupportsCropping(const cardio::CroppingRegions& cropping) {
+  // A slice fragment adds the slab to the next slice: it has one interval per ray to cut it at.
+  if (cropping.isBox()) return true;
+  std::ostringstream flags;
+  flags << std::hex << std::showbase << cropping.flags();
+  this->Fail("3DTM: cropping region flags " + flags.str() +
+             " keep regions that are not one box (fence, cross, ...); 3DTM crops to a box of "
+             "regions only (e.g. the subvolume), HWRC draws every VTK region flag");
+  return false;
 }
 
 bool vtkTextureSlicerMapper::PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) {
@@ -107,7 +119,7 @@ void vtkTextureSlicerMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkI
 
   const cardio::RaycastGeometry geometry(image, volume);
   double low[3], high[3];
-  geometry.box(this, image, low, high);
+  geometry.box(low, high);
   vtkCamera* camera = renderer->GetActiveCamera();
   double view[3];
   camera->GetDirectionOfProjection(view);
@@ -133,6 +145,7 @@ void vtkTextureSlicerMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkI
   uniforms.setCamera(renderer, viewport);
   uniforms.setVolume(geometry, low, high, {1, 1, 1});
   uniforms.setClipping(this->GetClippingPlanes());
+  uniforms.setCropping(this->FrameCropping, geometry.indexToData());
   setWorldToClip(program, renderer, static_cast<double>(viewport[2]) / viewport[3]);
   const double unitView[3] = {view[0], view[1], view[2]};  // vtkCamera keeps it unit length
   program->SetUniform3f("viewDirection", unitView);

@@ -10,7 +10,9 @@
 // method. It shares HWRC's volume texture, tables, depth copy and ray set-up (RENDERING.md).
 //
 // Input: a vtkImageData of one VTK_SHORT component (HU). Colour and opacity come from the
-// cardio::TransferFunction given to SetTransferFunction; composite blending only.
+// cardio::TransferFunction given to SetTransferFunction; composite blending only. Cropping: the
+// region flags must keep one box of regions (the subvolume, a slab, ...); other flags (fence,
+// cross) are refused through GetLastError, since a slab cannot be cut at more than one interval.
 #include <memory>
 #include <string>
 
@@ -55,6 +57,7 @@ class vtkTextureSlicerMapper : public vtkCardiacVolumeMapper {
   const char* MapperName() const override { return "3DTM"; }
   void BeginFrame() override { this->SliceCount = 0; }
   vtkImageData* ValidatedInput() override;
+  bool SupportsCropping(const cardio::CroppingRegions& cropping) override;
   bool PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) override;
   void Draw(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image) override;
 

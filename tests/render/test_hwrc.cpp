@@ -30,6 +30,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/CroppingRegions.h"
 #include "core/ImageError.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
@@ -150,6 +151,7 @@ class HwrcScene {
   vtkRenderWindow* window() { return window_; }
   vtkCamera* camera() { return renderer_->GetActiveCamera(); }
   vtkImageData* image() { return image_; }
+  bool floatTarget() const { return floatTarget_; }
 
   RgbaImage render() {
     window_->Render();
@@ -209,18 +211,34 @@ RaycastSettings settingsFor(BlendMode blend = BlendMode::Composite) {
   return s;
 }
 
+// HWRC and SOFTRC compute the same image: docs/BENCHMARKS.md states they agree to ~1e-4/255 RMSE
+// over the volume's footprint (background pixels, equal in both, are not counted). The bound
+// leaves float rounding room; a one-sample shift of the schedule or a half-voxel offset
+// costs 1-10/255 on these volumes.
+constexpr double kAgreementRmse = 1e-3;
+
+double footprintRmse(const RgbaImage& a, const RgbaImage& b) {
+  return ImageError::footprint(a, b).rmse;
+}
+
 void expectAgreement(HwrcScene& scene, const Volume& volume, const TransferFunction& tf,
-                     BlendMode blend = BlendMode::Composite, double minCoverage = 0.05) {
+                     BlendMode blend = BlendMode::Composite, double minCoverage = 0.05,
+                     const RaycastSettings& base = RaycastSettings{}) {
   const RgbaImage hw = scene.render();
   ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
-  const RgbaImage sw = scene.softrc(volume, tf, settingsFor(blend));
+  RaycastSettings settings = base;
+  settings.blend = blend;
+  const RgbaImage sw = scene.softrc(volume, tf, settings);
   EXPECT_TRUE(allFinite(hw));
   EXPECT_GT(coverage(sw), minCoverage) << "the view shows too little of the volume to compare";
-  const double rmse = rmse255(hw, sw);
-  EXPECT_LE(rmse, 0.5) << "max difference " << maxDiff255(hw, sw) << "/255";
+  const ImageError e = ImageError::footprint(hw, sw);
+  if (scene.floatTarget())
+    EXPECT_LE(e.rmse, kAgreementRmse) << "max difference " << e.maxAbs << "/255";
+  else  // the GL blends into 8 bits itself: its rounding may differ from SOFTRC's by one level
+    EXPECT_LE(e.maxAbs, 1.0 + 1e-3) << "RMSE " << e.rmse << "/255";
   std::cout << "[ hwrc ] " << ::testing::UnitTest::GetInstance()->current_test_info()->name()
-            << ": RMSE " << rmse << "/255, max " << maxDiff255(hw, sw) << "/255, coverage "
-            << coverage(sw) << "\n";
+            << ": footprint RMSE " << e.rmse << "/255, max " << e.maxAbs << "/255 over " << e.pixels
+            << " pixels, coverage " << coverage(sw) << "\n";
 }
 
 TEST(Hwrc, IsSupportedOnThisGl) {
@@ -496,9 +514,117 @@ TEST(Hwrc, CroppingBoxRendersLikeTheCroppedVolume) {
         sub.at(i, j, k) = v.at(i + lo[0], j + lo[1], k + lo[2]);
   const RgbaImage sw = scene.softrc(sub, cardiacTf(), settingsFor());
   EXPECT_GT(coverage(sw), 0.05);
-  EXPECT_LE(rmse255(hw, sw), 0.5) << "max " << maxDiff255(hw, sw);
-  std::cout << "[ hwrc ] cropping: RMSE " << rmse255(hw, sw) << "/255, max " << maxDiff255(hw, sw)
-            << "/255\n";
+  EXPECT_LE(footprintRmse(hw, sw), kAgreementRmse) << "max " << maxDiff255(hw, sw);
+  std::cout << "[ hwrc ] cropping: footprint RMSE " << footprintRmse(hw, sw) << "/255, max "
+            << maxDiff255(hw, sw) << "/255\n";
+}
+
+// The planes are in data coordinates (origin + direction * spacing * index): on a volume whose
+// x and y axes run backwards (direction diag(-1, -1, 1), as LPS readers write), the data box
+// [x0, x1] x [y0, y1] x [z0, z1] holds voxels (n - 1 - i) of the forward indices. Reading the
+// planes as origin + spacing * index (the old code) put the box outside the volume: nothing drew.
+TEST(Hwrc, CroppingPlanesAreDataCoordinatesOfAFlippedVolume) {
+  VolumeGeometry flipped = phantom({40, 40, 40}).geometry();
+  flipped.direction = {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};
+  Volume v(flipped);
+  const Volume forward = phantom({40, 40, 40});
+  for (int k = 0; k < 40; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i) v.at(i, j, k) = forward.at(i, j, k);
+  HwrcScene scene(v, 96, 96);
+  const int lo[3] = {5, 8, 3}, hi[3] = {30, 35, 33};
+  const Vec3 a = flipped.voxelToWorld({double(lo[0]), double(lo[1]), double(lo[2])});
+  const Vec3 b = flipped.voxelToWorld({double(hi[0]), double(hi[1]), double(hi[2])});
+  const double planes[6] = {a[0], b[0], a[1], b[1], a[2], b[2]};
+  scene.mapper()->CroppingOn();
+  scene.mapper()->SetCroppingRegionPlanes(planes);
+  const RgbaImage hw = scene.render();
+  VolumeGeometry cropped = flipped;
+  for (int ax = 0; ax < 3; ++ax) cropped.dimensions[ax] = hi[ax] - lo[ax] + 1;
+  cropped.origin = a;
+  Volume sub(cropped);
+  for (int k = 0; k < cropped.dimensions[2]; ++k)
+    for (int j = 0; j < cropped.dimensions[1]; ++j)
+      for (int i = 0; i < cropped.dimensions[0]; ++i)
+        sub.at(i, j, k) = v.at(i + lo[0], j + lo[1], k + lo[2]);
+  const RgbaImage sw = scene.softrc(sub, cardiacTf(), settingsFor());
+  EXPECT_GT(coverage(sw), 0.05);
+  EXPECT_LE(footprintRmse(hw, sw), kAgreementRmse) << "max " << maxDiff255(hw, sw);
+}
+
+// Every region flag VTK defines, on an oblique volume (the planes cut it at an angle), against
+// SOFTRC given the same cropping. Before the flags were honoured, fence and cross rendered as the
+// subvolume and the planes ignored the direction matrix: both fail here by 10-100/255.
+TEST(Hwrc, CroppingRegionFlagsOnAnObliqueVolumeMatchSoftrc) {
+  const Volume v = phantom({40, 36, 32}, {1.0, 1.1, 1.2}, obliqueDirection());
+  HwrcScene scene(v, 96, 96);
+  const double* bounds = scene.mapper()->GetBounds();
+  std::array<double, 6> planes;
+  for (int a = 0; a < 3; ++a) {
+    const double centre = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+    const double half = 0.15 * (bounds[2 * a + 1] - bounds[2 * a]);
+    planes[2 * a] = centre + half;  // either order is allowed
+    planes[2 * a + 1] = centre - half;
+  }
+  const RgbaImage full = scene.render();
+  scene.mapper()->CroppingOn();
+  scene.mapper()->SetCroppingRegionPlanes(planes.data());
+  std::vector<RgbaImage> images;
+  for (int flags : {CroppingRegions::kSubVolume, CroppingRegions::kFence,
+                    CroppingRegions::kInvertedFence, CroppingRegions::kCross,
+                    CroppingRegions::kInvertedCross, (1 << 0) | (1 << 4) | (1 << 14) | (1 << 26)}) {
+    SCOPED_TRACE(flags);
+    scene.mapper()->SetCroppingRegionFlags(flags);
+    RaycastSettings cropped;
+    cropped.cropping.emplace(planes, flags);
+    expectAgreement(scene, v, cardiacTf(), BlendMode::Composite, 0.01, cropped);
+    images.push_back(scene.render());
+    EXPECT_GT(maxDiff255(images.back(), full), 20.0) << "the cropping must remove something";
+  }
+  for (std::size_t i = 1; i < images.size(); ++i)
+    EXPECT_GT(maxDiff255(images[i], images[0]), 20.0) << "flags " << i << " drew the subvolume";
+  // MIP over the kept pieces only.
+  scene.mapper()->SetCroppingRegionFlagsToFence();
+  scene.mapper()->SetBlendModeToMaximumIntensity();
+  RaycastSettings fence;
+  fence.cropping.emplace(planes, CroppingRegions::kFence);
+  expectAgreement(scene, v, cardiacTf(), BlendMode::Mip, 0.02, fence);
+}
+
+// VTK's own mappers take 6 clipping planes; HWRC takes 16 and refuses more by name.
+TEST(Hwrc, UsesSixteenClippingPlanesAndRefusesMore) {
+  const Volume v = phantom({40, 40, 40});
+  HwrcScene scene(v, 96, 96);
+  const Vec3 c = v.geometry().voxelToWorld({20, 20, 20});
+  auto plane = [&](double nx, double ny, double nz, double offset) {
+    vtkNew<vtkPlane> p;
+    p->SetOrigin(c[0] + offset * nx, c[1] + offset * ny, c[2] + offset * nz);
+    p->SetNormal(nx, ny, nz);
+    return vtkSmartPointer<vtkPlane>(p.GetPointer());
+  };
+  // Two planes that cut (x >= centre, y <= centre + 5), alone and as the last two of 16.
+  vtkNew<vtkPlaneCollection> cutting, sixteen;
+  cutting->AddItem(plane(1, 0, 0, 0));
+  cutting->AddItem(plane(0, -1, 0, -5));
+  for (int i = 0; i < 14; ++i) sixteen->AddItem(plane(0, 0, 1, -200.0 - i));  // keep everything
+  sixteen->AddItem(plane(1, 0, 0, 0));
+  sixteen->AddItem(plane(0, -1, 0, -5));
+  scene.mapper()->SetClippingPlanes(cutting);
+  const RgbaImage two = scene.render();
+  scene.mapper()->SetClippingPlanes(sixteen);
+  const RgbaImage all = scene.render();
+  ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
+  scene.mapper()->SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));
+  const RgbaImage none = scene.render();
+  EXPECT_GT(maxDiff255(none, two), 20.0);
+  EXPECT_LT(maxDiff255(all, two), 1e-3) << "planes 15 and 16 must cut like planes 1 and 2";
+  sixteen->AddItem(plane(0, 1, 0, -300));
+  scene.mapper()->SetClippingPlanes(sixteen);
+  const RgbaImage refused = scene.render();
+  EXPECT_NE(scene.mapper()->GetLastError().find("17 clipping planes given, at most 16"),
+            std::string::npos)
+      << scene.mapper()->GetLastError();
+  EXPECT_EQ(coverage(refused), 0.0);
 }
 
 // A flat tissue face (k >= 16) in air, a white transfer function and the property's default
