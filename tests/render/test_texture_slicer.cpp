@@ -20,6 +20,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/CroppingRegions.h"
 #include "core/ImageError.h"
 #include "core/HeartPhantom.h"
 #include "core/TransferFunction.h"
@@ -310,6 +311,73 @@ TEST(TextureSlicer, SliceStepDefaultsToHalfAVoxel) {
   EXPECT_DOUBLE_EQ(mapper->GetSliceStep(), 0.5);
   mapper->SetSliceStep(2.0);
   EXPECT_DOUBLE_EQ(mapper->GetSliceStep(), 2.0);
+}
+
+}  // namespace
+}  // namespace cardio
+
+namespace cardio {
+namespace {
+
+// 3DTM crops to a box of regions like SOFTRC (the ray's one kept piece) and refuses VTK's other
+// region flags by name instead of drawing them as the subvolume.
+TEST(TextureSlicer, CropsToABoxOfRegionsAndRefusesAFence) {
+  const Volume v = smoothVolume();
+  const TransferFunction tf = smoothTf();
+  vtkNew<vtkTextureSlicerMapper> mapper;
+  mapper->SetInputData(toVtkImage(v));
+  mapper->SetTransferFunction(tf);
+  mapper->SetSliceStep(0.25);
+  const std::array<double, 6> planes{-8.0, 12.0, -20.0, 6.0, -10.0, 5.0};
+  mapper->CroppingOn();
+  mapper->SetCroppingRegionPlanes(planes.data());
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(makeVolumeProperty(tf));
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  renderer->SetBackground(kBackground.data());
+  setupCamera(renderer->GetActiveCamera(), v.geometry(), kView);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkFramebufferPass> target;
+  target->SetDelegatePass(steps);
+  target->SetColorFormat(vtkTextureObject::Float32);
+  target->SetDepthFormat(vtkTextureObject::Float32);
+  renderer->SetPass(target);
+  vtkNew<vtkRenderWindow> window;
+  attachSharedXDisplay(window);
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(kSize, kSize);
+  window->AddRenderer(renderer);
+  RaycastSettings settings;
+  settings.stepVoxels = 0.25;
+  settings.jitter = false;
+  settings.earlyTermination = 1.0;
+  settings.background = kBackground;
+  const SoftwareRaycaster softrc(v, tf);
+  const RgbaImage uncropped =
+      softrc.render(rayCamera(renderer->GetActiveCamera(), kSize, kSize), settings);
+  // The subvolume and a box of 18 regions (everything below the upper z plane).
+  for (int flags : {CroppingRegions::kSubVolume, 0x3ffff}) {
+    mapper->SetCroppingRegionFlags(flags);
+    window->Render();
+    ASSERT_EQ(mapper->GetLastError(), "");
+    const RgbaImage sliced = downloadColor(window, target, kSize, kSize);
+    settings.cropping.emplace(planes, flags);
+    const RgbaImage cast =
+        softrc.render(rayCamera(renderer->GetActiveCamera(), kSize, kSize), settings);
+    const ImageError e = ImageError::footprint(sliced, cast);
+    std::cout << "[ 3dtm ] cropping flags " << flags << ": footprint RMSE " << e.rmse
+              << "/255 against SOFTRC\n";
+    EXPECT_LE(e.rmse, 0.02);  // as MatchesSoftrcAtASmallStep
+    EXPECT_GT(ImageError::whole(cast, uncropped).maxAbs, 20.0) << "the crop must cut something";
+  }
+  mapper->SetCroppingRegionFlagsToFence();
+  window->Render();
+  EXPECT_NE(mapper->GetLastError().find("0x2ebfeba"), std::string::npos) << mapper->GetLastError();
+  EXPECT_NE(mapper->GetLastError().find("3DTM"), std::string::npos);
+  EXPECT_EQ(mapper->GetSliceCount(), 0);
 }
 
 }  // namespace
