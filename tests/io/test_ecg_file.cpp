@@ -76,7 +76,9 @@ std::string errorOf(F read) {
 }  // namespace
 
 TEST_F(EcgFileTest, ReadsMitBih208FromWfdbAndCsvAlike) {
-  ASSERT_TRUE(fs::exists(kRecord208 + ".hea")) << "run scripts/fetch-sample-data.sh";
+  // Like the head CT test: a machine without the samples says so and skips, never fails.
+  if (!fs::exists(kRecord208 + ".hea"))
+    GTEST_SKIP() << kRecord208 << ".hea missing: run scripts/fetch-sample-data.sh";
   const EcgSignal wfdb = readEcgFile(kRecord208 + ".hea");
   EXPECT_EQ(wfdb.millivolts.size(), 108000u);
   EXPECT_EQ(wfdb.sampleRateHz, 360);

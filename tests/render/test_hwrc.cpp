@@ -484,6 +484,9 @@ TEST(Hwrc, ClippingPlaneHalvesTheImage) {
               std::max(rightDiff, 255.0 * std::abs(clipped.pixel(x, y)[ch] - full.pixel(x, y)[ch]));
       }
   EXPECT_EQ(leftMax, 0.0) << "the clipped half must show only the background";
+  // The kept half is the unclipped image: every ray there runs at x >= centre (the camera sits
+  // on the plane), so a plane applied with the wrong sign, offset or to the kept side fails here.
+  EXPECT_LT(rightDiff, 1e-3) << "the kept half must be the unclipped image";
   EXPECT_GT(coverage(full), 0.08);
   EXPECT_GT(coverage(clipped), 0.03);
   EXPECT_LT(coverage(clipped), coverage(full) * 0.75);
@@ -731,18 +734,23 @@ TEST(Hwrc, RefusesNonInt16InputWithoutCrashing) {
 }
 
 TEST(Hwrc, BoundsAreTheWorldBoxOfVoxelCentres) {
+  // The expected box, from the corners through the direction matrix by hand: it must be equal,
+  // not merely contain the corners (an unrotated or padded box would contain them too).
   const Volume v = phantom({10, 20, 30}, {0.5, 1.0, 2.0}, obliqueDirection());
   vtkNew<vtkCardiacRaycastMapper> mapper;
   auto image = toVtkImage(v);
   mapper->SetInputData(image);
   const double* b = mapper->GetBounds();
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p = v.geometry().voxelToWorld(
-        {corner & 1 ? 9.0 : 0.0, corner & 2 ? 19.0 : 0.0, corner & 4 ? 29.0 : 0.0});
-    for (int a = 0; a < 3; ++a) {
-      EXPECT_GE(p[a], b[2 * a] - 1e-9);
-      EXPECT_LE(p[a], b[2 * a + 1] + 1e-9);
+  const Mat3 d = obliqueDirection();
+  const Vec3 extent{9 * 0.5, 19 * 1.0, 29 * 2.0};
+  for (int a = 0; a < 3; ++a) {
+    double lo = v.geometry().origin[a], hi = lo;
+    for (int c = 0; c < 3; ++c) {
+      const double edge = d[a][c] * extent[c];
+      (edge < 0 ? lo : hi) += edge;
     }
+    EXPECT_NEAR(b[2 * a], lo, 1e-9) << "axis " << a;
+    EXPECT_NEAR(b[2 * a + 1], hi, 1e-9) << "axis " << a;
   }
 }
 

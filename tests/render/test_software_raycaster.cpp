@@ -460,33 +460,62 @@ TEST(SoftwareRaycaster, MipAndMinIpPickTheExtremeSample) {
   EXPECT_LT(ImageError::footprint(rc.render(cam, mip), rc.render(cam, mipRef)).rmse, 1.0);
 }
 
+// The depth image cuts each ray where the depth says. The expected distance is worked out here
+// from the vtkCamera's clipping range (perspective depth -> eye distance -> along the ray), not
+// with RayCamera::depthDistance, so a wrong depth inversion cannot cancel out; and every hit
+// pixel must be checked, the cut ones included (a test that skipped them would pass vacuously).
 TEST(SoftwareRaycaster, StopsRaysAtTheDepthImage) {
   const VolumeGeometry g = geometry({24, 24, 24});
   const Volume box(g, 400);
   const double alpha = 0.2;
   const SoftwareRaycaster rc(box, stepTf(alpha));
-  const RayCamera cam = rayCamera(makeCamera(g, {}), 48, 48);
+  const vtkSmartPointer<vtkCamera> camera = makeCamera(g, {});
+  ASSERT_FALSE(camera->GetParallelProjection());
+  const RayCamera cam = rayCamera(camera, 48, 48);
   RaycastSettings s = softrc(0.5);
   s.depth.assign(48 * 48, 1.0f);
   for (int py = 0; py < 48; ++py)
     for (int px = 0; px < 24; ++px) s.depth[py * 48 + px] = 0.4f + 0.004f * py;  // left half
   const RgbaImage image = rc.render(cam, s);
-  expectClosedForm(image, cam, tauOf(alpha), 1e-3, [&](const Ray& ray) {
+  double range[2];
+  camera->GetClippingRange(range);
+  const double n = range[0], f = range[1];
+  double view[3];
+  camera->GetDirectionOfProjection(view);
+  int hits = 0, cut = 0;
+  auto expected = [&](int px, int py) {
+    const Ray ray = cam.pixelRay(px, py);
     const RayInterval r = RayCamera::clipToVolume(ray, g);
     if (r.empty()) return -1.0;
-    // Recover the pixel from the ray to find its depth.
-    int hitPx = -1, hitPy = -1;
-    for (int py = 0; py < 48 && hitPx < 0; ++py)
-      for (int px = 0; px < 48; ++px)
-        if (cam.pixelRay(px, py).origin == ray.origin) {
-          hitPx = px, hitPy = py;
-          break;
-        }
+    ++hits;
     double exit = r.exit;
-    const float d = s.depth[hitPy * 48 + hitPx];
-    if (d < 1) exit = std::min(exit, cam.depthDistance(hitPx, hitPy, d));
+    const double d = s.depth[py * 48 + px];
+    if (d < 1) {
+      // OpenGL perspective depth: z_ndc = 2d - 1 at eye distance 2nf / (f + n - z_ndc (f - n));
+      // the ray starts on the near plane (eye distance n) and gains cos(ray, view) per mm.
+      const double eye = 2 * n * f / (f + n - (2 * d - 1) * (f - n));
+      const double cosine =
+          ray.direction[0] * view[0] + ray.direction[1] * view[1] + ray.direction[2] * view[2];
+      const double t = (eye - n) / cosine;
+      if (t < exit) ++cut;
+      exit = std::min(exit, t);
+    }
     return std::max(exit - r.enter, 0.0);
-  });
+  };
+  int checked = 0;
+  for (int py = 0; py < 48; ++py)
+    for (int px = 0; px < 48; ++px) {
+      const double L = expected(px, py);
+      if (L < 0) continue;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double e = closedForm(kColour[ch], kBackground[ch], tauOf(alpha), L);
+        EXPECT_NEAR(image.pixel(px, py)[ch], e, 1e-3 * e + 1e-6) << px << "," << py;
+      }
+      ++checked;
+    }
+  EXPECT_EQ(checked, hits);
+  EXPECT_GT(hits, 48 * 48 / 4);
+  EXPECT_GT(cut, 200) << "the depth must cut many of the left half's rays short";
 }
 
 TEST(SoftwareRaycaster, RejectsBadSettings) {
