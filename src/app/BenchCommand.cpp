@@ -2,9 +2,11 @@
 // error, side by side in one run, with the matched-error ratios of the raycast issue.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -382,9 +384,18 @@ int runBench(const std::vector<std::string>& argv) {
     RaycastSuiteConfig config;
     if (suite == "quick")
       config = RaycastSuiteConfig::quick();
-    else if (suite == "raycast")
-      config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
-    else
+    else if (suite == "raycast") {
+      const std::string head = args.value("head", ".cache/samples/cranium/cranium.mhd");
+      // A data set asked for is never dropped silently: a named one must exist, the default is
+      // reported missing.
+      if (!std::filesystem::exists(head)) {
+        if (args.has("head")) throw std::runtime_error("--head " + head + ": no such file");
+        std::cerr << "bench: the head CT " << head
+                  << " is missing: its rows are left out (run scripts/fetch-sample-data.sh or "
+                     "give --head PATH)\n";
+      }
+      config = RaycastSuiteConfig::full(head);
+    } else
       throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
     applyOverrides(args, config);
     records = runRaycastSuite(

@@ -170,28 +170,42 @@ double rmse(const std::vector<double>& a, const std::vector<double>& b) {
   return std::sqrt(sum / a.size());
 }
 
+// Every dynamic frame (a new phase bound per frame) is the static image of its phase, and a
+// resident series uploads nothing per frame. Catches a frame that shows a stale or neighbouring
+// phase (neighbouring phases differ by 3-6/255 RMSE here) and a per-frame re-upload.
 TEST(CineBenchmark, DynamicFrameOfPhaseKIsTheImageOfPhaseK) {
   auto series = std::make_shared<const PhaseSeries>(loadSeries("phantom:size=48,phases=4"));
   const auto tf = TransferFunction::preset("cardiac");
   Frame cine(tf, series->geometry());
   cine.mapper->SetPhaseSeries(series);
+  const std::vector<int> order{0, 1, 2, 3, 2, 0};
   std::vector<std::vector<double>> shown;
-  for (int k : {0, 1, 2, 3, 2}) {
+  std::vector<int> uploads;
+  for (int k : order) {
     cine.mapper->SetPhase(k);
     shown.push_back(cine.draw());
+    uploads.push_back(cine.mapper->GetVolumeUploadCount());
   }
   ASSERT_TRUE(cine.mapper->GetLastError().empty()) << cine.mapper->GetLastError();
-  Frame single(tf, series->geometry());
-  single.mapper->SetInputData(toVtkImage(series->phase(2).volume));
-  const auto phase2 = single.draw();
-  const double after = rmse(shown[4], phase2), first = rmse(shown[2], phase2);
-  const double other = rmse(shown[0], phase2);
-  std::cout << "rmse phase 2 after cycling " << after << ", first time " << first
-            << ", phase 0 vs 2 " << other << " (0..255)\n";
-  EXPECT_LT(after, 0.5);
-  EXPECT_LT(first, 0.5);
-  // The phases differ, so the comparison above could fail.
-  EXPECT_GT(other, 0.5);
+  EXPECT_NE(cine.mapper->GetPhaseResidency().find("all 4 phases resident"), std::string::npos)
+      << cine.mapper->GetPhaseResidency();
+  // All four phases go up in the first frame; no frame after it uploads anything.
+  for (std::size_t f = 0; f < order.size(); ++f) EXPECT_EQ(uploads[f], 4) << "frame " << f;
+  std::vector<std::vector<double>> still;
+  for (int k = 0; k < 4; ++k) {
+    Frame single(tf, series->geometry());
+    single.mapper->SetInputData(toVtkImage(series->phase(k).volume));
+    still.push_back(single.draw());
+  }
+  for (std::size_t f = 0; f < order.size(); ++f) {
+    const double same = rmse(shown[f], still[order[f]]);
+    const double neighbour = rmse(shown[f], still[(order[f] + 1) % 4]);
+    std::cout << "frame " << f << " (phase " << order[f] << "): rmse " << same << " to its phase, "
+              << neighbour << " to the next (0..255)\n";
+    EXPECT_EQ(same, 0.0) << "frame " << f;  // same voxels, same program: the same pixels
+    // The phases differ, so the comparison above could fail.
+    EXPECT_GT(neighbour, 0.5) << "frame " << f;
+  }
 }
 
 }  // namespace
