@@ -152,6 +152,7 @@ class HwrcScene {
   vtkCamera* camera() { return renderer_->GetActiveCamera(); }
   vtkImageData* image() { return image_; }
   bool floatTarget() const { return floatTarget_; }
+  vtkVolume* prop() { return prop_; }
 
   RgbaImage render() {
     window_->Render();
@@ -675,6 +676,97 @@ TEST(Hwrc, ShadingLeavesAFaceOnSurfaceAndDarkensAnObliqueOne) {
   const double sumFlat = volumeRed(obliqueFlat), sumLit = volumeRed(obliqueLit);
   EXPECT_GT(sumFlat, 0.0);
   EXPECT_LT(sumLit, 0.8 * sumFlat);
+}
+
+// Against an analytic Lambertian sphere (SOFTRC has no shading): a radial HU field around a
+// world-space centre on an anisotropic, oblique grid, an opaque shell at HU 300, a white transfer
+// function and pure diffuse light (ambient 0, diffuse 1, specular 0). The headlight makes a pixel
+// whose ray passes at distance rho from the centre |cos| = sqrt(1 - rho^2 / r^2) bright, r the
+// radius where the light is emitted. Catches
+// an unshaded image (1 everywhere), normals taken in index space without the spacing and
+// direction (the oblique grid tilts them), a one-sided or unnormalised normal.
+TEST(Hwrc, ShadingMatchesAnAnalyticLambertianSphere) {
+  VolumeGeometry g;
+  g.dimensions = {48, 40, 36};
+  g.spacing = {0.8, 1.0, 1.25};
+  g.direction = obliqueDirection();
+  g.origin = {-10.0, 5.0, 20.0};
+  Volume v(g);
+  const Vec3 centre = g.voxelToWorld({23.5, 19.5, 17.5});
+  const double radius = 14.0;
+  for (int k = 0; k < 36; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 48; ++i) {
+        const Vec3 p = g.voxelToWorld({double(i), double(j), double(k)});
+        const double r = std::sqrt((p[0] - centre[0]) * (p[0] - centre[0]) +
+                                   (p[1] - centre[1]) * (p[1] - centre[1]) +
+                                   (p[2] - centre[2]) * (p[2] - centre[2]));
+        v.at(i, j, k) =
+            static_cast<int16_t>(std::clamp(300.0 + 100.0 * (radius - r), -1000.0, 1000.0));
+      }
+  constexpr int kSize = 96;
+  HwrcScene scene(v, kSize, kSize);
+  TransferFunction tf;
+  tf.addOpacity(-1024, 0.0);
+  tf.addOpacity(250, 0.0);
+  tf.addOpacity(350, 0.999);
+  tf.addColor(-1024, {1.0, 1.0, 1.0});
+  scene.mapper()->SetTransferFunction(tf);
+  scene.mapper()->SetEmptySpaceSkipping(false);
+  vtkVolumeProperty* property = scene.prop()->GetProperty();
+  property->SetAmbient(0.0);
+  property->SetDiffuse(1.0);
+  property->SetSpecular(0.0);
+  vtkCamera* camera = scene.camera();
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(1.2 * radius);
+  camera->SetFocalPoint(centre.data());
+  camera->SetPosition(centre[0] + 30.0, centre[1] - 80.0, centre[2] + 40.0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetClippingRange(1.0, 300.0);
+  const RayCamera rays = rayCamera(camera, kSize, kSize);
+  auto errorAgainstLambert = [&](const RgbaImage& image, int& checked) {
+    double worst = 0.0;
+    checked = 0;
+    for (int py = 0; py < kSize; ++py)
+      for (int px = 0; px < kSize; ++px) {
+        const Ray ray = rays.pixelRay(px, py);
+        Vec3 toCentre{centre[0] - ray.origin[0], centre[1] - ray.origin[1],
+                      centre[2] - ray.origin[2]};
+        const double along = toCentre[0] * ray.direction[0] + toCentre[1] * ray.direction[1] +
+                             toCentre[2] * ray.direction[2];
+        double rho2 = 0;
+        for (int a = 0; a < 3; ++a) rho2 += std::pow(toCentre[a] - along * ray.direction[a], 2);
+        if (rho2 > std::pow(0.85 * radius, 2)) continue;  // the rim: grazing rays
+        const float* p = image.pixel(px, py);
+        const double alpha = p[3];
+        if (alpha < 0.99) {
+          ADD_FAILURE() << "pixel " << px << "," << py << " is not opaque: " << alpha;
+          return 1.0;
+        }
+        // The light comes from the shell r in [R - 0.5, R + 0.5] (HU 350 to 250) where the
+        // opacity rises: a weighted mean of |cos| over it lies between its two ends' values.
+        const double lambertInner = std::sqrt(1.0 - rho2 / std::pow(radius - 0.5, 2));
+        const double lambertOuter = std::sqrt(1.0 - rho2 / std::pow(radius + 0.5, 2));
+        for (int ch = 0; ch < 3; ++ch) {
+          const double colour = (p[ch] - (1.0 - alpha) * kBackground[ch]) / alpha;
+          worst = std::max({worst, lambertInner - colour, colour - lambertOuter});
+        }
+        ++checked;
+      }
+    return worst;
+  };
+  int checked = 0;
+  scene.mapper()->SetShading(true);
+  const double lit = errorAgainstLambert(scene.render(), checked);
+  ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
+  EXPECT_GT(checked, 1500);
+  scene.mapper()->SetShading(false);
+  const double flat = errorAgainstLambert(scene.render(), checked);
+  std::cout << "[ hwrc ] Lambertian sphere: largest step outside the shell's |cos| range " << lit
+            << " over " << checked << " pixels (unshaded: " << flat << ")\n";
+  EXPECT_LT(lit, 0.01);
+  EXPECT_GT(flat, 0.3) << "the unshaded image must fail the same check";
 }
 
 TEST(Hwrc, EmptySpaceSkippingChangesLessThanOneLevel) {
