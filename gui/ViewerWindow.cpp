@@ -6,9 +6,14 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <thread>
 
@@ -204,7 +209,44 @@ void ViewerWindow::onScroll(GLFWwindow* window, double, double dy) {
   of(window).camera_.wheel(dy);
 }
 
-void ViewerWindow::drawFrame(CineClock::Clock::time_point now) {
+void ViewerWindow::reportHeartFootprint() {
+  vtkRenderer* renderer = scene_.renderer();
+  const std::array<double, 6>& box = scene_.heartBounds();
+  const int* size = renderWindow_->GetSize();
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (int corner = 0; corner < 8; ++corner) {
+    renderer->SetWorldPoint(box[corner & 1], box[2 + ((corner >> 1) & 1)],
+                            box[4 + ((corner >> 2) & 1)], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], d[a]), hi[a] = std::max(hi[a], d[a]);
+  }
+  const int x0 = std::clamp(static_cast<int>(lo[0]), 0, size[0] - 1);
+  const int x1 = std::clamp(static_cast<int>(hi[0]), 0, size[0] - 1);
+  const int y0 = std::clamp(static_cast<int>(lo[1]), 0, size[1] - 1);
+  const int y1 = std::clamp(static_cast<int>(hi[1]), 0, size[1] - 1);
+  vtkNew<vtkUnsignedCharArray> pixels;
+  renderWindow_->GetPixelData(x0, y0, x1, y1, 0, pixels, 0);
+  // The background: a vertical gradient from Background (bottom) to Background2 (top).
+  const double* bottom = renderer->GetBackground();
+  const double* top = renderer->GetGradientBackground() ? renderer->GetBackground2() : bottom;
+  const int width = x1 - x0 + 1;
+  const vtkIdType count = pixels->GetNumberOfTuples();
+  vtkIdType drawn = 0;
+  for (vtkIdType p = 0; p < count; ++p) {
+    const double f = (y0 + static_cast<int>(p / width) + 0.5) / size[1];
+    for (int ch = 0; ch < 3; ++ch)
+      if (std::abs(pixels->GetValue(3 * p + ch) -
+                   255.0 * (bottom[ch] + f * (top[ch] - bottom[ch]))) > 3.0) {
+        ++drawn;
+        break;
+      }
+  }
+  std::cout << "view: the last frame drew " << drawn << " of the " << count
+            << " pixels in the heart's footprint\n";
+}
+
+void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   // Interpolated: the continuous cardiac time (paper 3.7); else the clock's phase.
   if (scene_.temporalInterpolation())
     scene_.showCardiacTime(clock_.cardiacFraction(now));
@@ -216,6 +258,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now) {
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
   renderWindow_->Render();
   reportFallback(scene_.fallBackOnFrameError());
+  if (last) reportHeartFootprint();
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -238,7 +281,7 @@ int ViewerWindow::run() {
     // Exponential smoothing over roughly the last ten frames.
     smoothedFrameSeconds_ =
         smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
-    drawFrame(now);
+    drawFrame(now, exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_);
   }
   return 0;
 }

@@ -46,7 +46,8 @@ class ViewerWindow {
 
   bool quadBufferStereo() const { return stereo_; }
   // The main loop until the window closes (Esc, q, the close button) or exitAfterFrames;
-  // returns the exit status.
+  // returns the exit status. With exitAfterFrames its last frame is checked on stdout:
+  // "view: the last frame drew K of the M pixels in the heart's footprint".
   int run();
 
  private:
@@ -59,7 +60,11 @@ class ViewerWindow {
   void openWindow(const ViewerWindowOptions& options);
   void bridgeVtk();
   void initImGui();
-  void drawFrame(CineClock::Clock::time_point now);
+  // `last`: report how much of the heart's screen footprint the volume covered.
+  void drawFrame(CineClock::Clock::time_point now, bool last);
+  // Pixels of the heart box's screen rectangle that differ from the background, read back
+  // before the panel is drawn over them, on stdout (lets tests see that the window drew the heart).
+  void reportHeartFootprint();
   // Says on stderr why HWRC gave way to SOFTRC (the panel says it too); nothing for "".
   static void reportFallback(const std::string& message);
 

@@ -20,7 +20,7 @@ namespace {
 
 constexpr const char* usage =
     "usage: cardio4d view [INPUT] [--stereo MODE] [--headless] [--out DIR] [--frames N]\n"
-    "                     [--size WxH] [--mapper NAME]\n"
+    "                     [--size WxH] [--mapper NAME] [--exit-after-frames N]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
     "  --headless   render phases offscreen to PNG instead of opening the window\n"
@@ -29,6 +29,8 @@ constexpr const char* usage =
     "  --size WxH   window or image size (default 1200x900 window, 512x512 images)\n"
     "  --mapper     hwrc|vtk-gpu|softrc: our GPU raycaster (default), VTK's, or the CPU one\n"
     "               (softrc is used where the GL cannot run hwrc)\n"
+    "  --exit-after-frames N  close the window after N frames, printing how many pixels of the\n"
+    "               heart's screen footprint the last one drew (a check for scripts and tests)\n"
     "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
     "keys: space pause/resume, left/right step a phase when paused, m next mapper, q/Esc quit\n";
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -123,13 +124,27 @@ TEST(ViewCommand, WhereHwrcCannotRunItFallsBackToSoftrc) {
   fs::remove_all(out);
 }
 
+// Every mapper, our HWRC included, draws the heart in the real window: the window reports how
+// many pixels of the heart box's screen rectangle its last frame changed from the background.
+// Catches a window that runs its frames but shows nothing (a mapper error, a camera off the heart).
 TEST(ViewCommand, WindowRunsWithEveryMapper) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
-  for (const char* mapper : {"vtk-gpu", "softrc"}) {
+  for (const char* mapper : {"hwrc", "vtk-gpu", "softrc"}) {
     const ViewRun run =
         view(kPhantom + " --mapper " + mapper + " --exit-after-frames 3 --size 160x120");
     EXPECT_EQ(run.status, 0) << mapper << ": " << run.err;
     EXPECT_EQ(run.err.find("headless"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("using softrc"), std::string::npos) << mapper << ": " << run.err;
+    long drawn = -1, total = -1;
+    const std::string key = "view: the last frame drew ";
+    const auto at = run.out.find(key);
+    ASSERT_NE(at, std::string::npos) << mapper << ": " << run.out;
+    std::istringstream line(run.out.substr(at + key.size()));
+    std::string of, the;
+    line >> drawn >> of >> the >> total;
+    ASSERT_GT(total, 100) << mapper << ": the heart's footprint is too small to judge: " << run.out;
+    EXPECT_GT(drawn, total / 4) << mapper << ": " << run.out;  // measured ~70 %; blank: 0
+    std::cout << mapper << ": " << drawn << " of " << total << " footprint pixels drawn\n";
   }
 }
 
