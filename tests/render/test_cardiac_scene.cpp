@@ -81,6 +81,35 @@ double rmse255(const std::vector<unsigned char>& a, const std::vector<unsigned c
   return std::sqrt(sum / a.size());
 }
 
+// RMSE over the volume's footprint: the pixels where either image differs from `background`
+// (the scene drawn with nothing visible), so that the many equal background pixels do not
+// dilute the error.
+double footprintRmse255(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
+                        const std::vector<unsigned char>& background) {
+  double sum = 0;
+  std::size_t count = 0;
+  for (std::size_t p = 0; p + 2 < a.size(); p += 3) {
+    bool seen = false;
+    for (int ch = 0; ch < 3; ++ch)
+      seen |= a[p + ch] != background[p + ch] || b[p + ch] != background[p + ch];
+    if (!seen) continue;
+    for (int ch = 0; ch < 3; ++ch)
+      sum += (double(a[p + ch]) - b[p + ch]) * (double(a[p + ch]) - b[p + ch]);
+    count += 3;
+  }
+  return count ? std::sqrt(sum / count) : 0.0;
+}
+
+// A scene drawn with a transfer function that shows nothing: the gradient background alone
+// (it does not depend on the camera or the series).
+std::vector<unsigned char> backgroundImage(int size) {
+  TransferFunction invisible;
+  invisible.addOpacity(-1024, 0.0);
+  invisible.addColor(-1024, {1.0, 1.0, 1.0});
+  CardiacScene blank(ballSeries(), invisible);
+  return renderRgb(blank, size);
+}
+
 int litPixels(const std::vector<unsigned char>& red) {
   int count = 0;
   for (unsigned char v : red) count += v > 60;
@@ -187,10 +216,12 @@ TEST(CardiacScene, HwrcVtkGpuAndSoftrcShowTheSameImage) {
     for (int i = 0; i < n * n; ++i) red[i] = (*image)[3 * i];
     EXPECT_GT(litPixels(red), n * n / 20);
   }
-  const double hwSoft = rmse255(hwrc, softrc), hwVtk = rmse255(hwrc, vtkGpu);
-  EXPECT_LT(hwSoft, 2.0);
+  const std::vector<unsigned char> background = backgroundImage(n);
+  const double hwSoft = footprintRmse255(hwrc, softrc, background);
+  const double hwVtk = footprintRmse255(hwrc, vtkGpu, background);
+  EXPECT_LT(hwSoft, 1.0);  // over the footprint, at 8-bit rounding
   EXPECT_LT(hwVtk, 12.0);
-  std::cout << "[ scene ] RMSE hwrc-softrc " << hwSoft << "/255, hwrc-vtk-gpu " << hwVtk
+  std::cout << "[ scene ] footprint RMSE hwrc-softrc " << hwSoft << "/255, hwrc-vtk-gpu " << hwVtk
             << "/255\n";
 }
 
@@ -207,8 +238,10 @@ TEST(CardiacScene, HwrcAndSoftrcCropAlike) {
   std::vector<unsigned char> red(n * n);
   for (int i = 0; i < n * n; ++i) red[i] = softrc[3 * i];
   EXPECT_GT(litPixels(red), 20);
-  EXPECT_LT(rmse255(hwrc, softrc), 2.0);
-  std::cout << "[ scene ] cropped: RMSE hwrc-softrc " << rmse255(hwrc, softrc) << "/255\n";
+  // Over the footprint only, at 8-bit rounding (the two blend into 8 bits differently).
+  const double e = footprintRmse255(hwrc, softrc, backgroundImage(n));
+  EXPECT_LT(e, 1.0);
+  std::cout << "[ scene ] cropped: footprint RMSE hwrc-softrc " << e << "/255\n";
 }
 
 TEST(CardiacScene, SwitchingMapperKeepsThePhase) {
