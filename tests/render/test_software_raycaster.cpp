@@ -9,6 +9,7 @@
 #include <vtkCamera.h>
 #include <vtkNew.h>
 
+#include "core/CroppingRegions.h"
 #include "core/ImageError.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
@@ -516,6 +517,53 @@ TEST(SoftwareRaycaster, StopsRaysAtTheDepthImage) {
   EXPECT_EQ(checked, hits);
   EXPECT_GT(hits, 48 * 48 / 4);
   EXPECT_GT(cut, 200) << "the depth must cut many of the left half's rays short";
+}
+
+// VTK's cropping regions on a constant box seen in parallel along y, with x and z flipped by the
+// direction matrix: a constant medium's pixel is c (1 - exp(-tau L)) over the total kept length
+// L, however it is split, and L is worked out here per ray from the region bits (bit rx + 3 ry +
+// 9 rz, in data coordinates). Catches a wrong region numbering, planes read in index space, a
+// kept piece dropped or a dropped one kept.
+TEST(SoftwareRaycaster, CroppingKeepsTheFlaggedRegionsOfAFlippedBox) {
+  VolumeGeometry g = geometry({24, 20, 22}, {1.0, 1.5, 1.2});
+  g.direction = {{{-1, 0, 0}, {0, 1, 0}, {0, 0, -1}}};
+  const Volume box(g, 400);
+  const double alpha = 0.1;
+  const SoftwareRaycaster rc(box, stepTf(alpha));
+  const RayCamera cam = rayCamera(makeCamera(g, {0, 0, 1.2, true}), 64, 64);
+  // Data bounds: x in [o - 23, o], y in [o, o + 28.5], z in [o - 25.2, o]; planes inside them.
+  const std::array<double, 6> planes{g.origin[0] - 16.0, g.origin[0] - 6.0,  g.origin[1] + 20.0,
+                                     g.origin[1] + 9.0,  g.origin[2] - 18.0, g.origin[2] - 7.0};
+  for (int flags :
+       {CroppingRegions::kSubVolume, CroppingRegions::kFence, CroppingRegions::kInvertedFence,
+        CroppingRegions::kCross, CroppingRegions::kInvertedCross, 0x1a2b3c4 /* no symmetry */}) {
+    RaycastSettings s = softrc(0.5);
+    s.cropping.emplace(planes, flags);
+    const RgbaImage image = rc.render(cam, s);
+    auto regionOf = [](double v, double a, double b) {
+      return v < std::min(a, b) ? 0 : v <= std::max(a, b) ? 1 : 2;
+    };
+    int kept = 0;
+    const int checked = expectClosedForm(image, cam, tauOf(alpha), 1e-3, [&](const Ray& ray) {
+      const RayInterval r = RayCamera::clipToVolume(ray, g);
+      if (r.empty() || std::abs(std::abs(ray.direction[1]) - 1.0) > 1e-9) return -1.0;
+      const int rx = regionOf(ray.origin[0], planes[0], planes[1]);
+      const int rz = regionOf(ray.origin[2], planes[4], planes[5]);
+      const double ya = ray.origin[1] + ray.direction[1] * r.enter;
+      const double yb = ray.origin[1] + ray.direction[1] * r.exit;
+      const double lo = std::min(ya, yb), hi = std::max(ya, yb);
+      const double cuts[4] = {-1e300, std::min(planes[2], planes[3]),
+                              std::max(planes[2], planes[3]), 1e300};
+      double length = 0;
+      for (int ry = 0; ry < 3; ++ry)
+        if ((flags >> (rx + 3 * ry + 9 * rz)) & 1)
+          length += std::max(0.0, std::min(hi, cuts[ry + 1]) - std::max(lo, cuts[ry]));
+      if (length > 0) ++kept;
+      return length;
+    });
+    EXPECT_GT(checked, 1000) << flags;
+    EXPECT_GT(kept, 100) << flags;
+  }
 }
 
 TEST(SoftwareRaycaster, RejectsBadSettings) {
