@@ -2,9 +2,10 @@
 // HWRC: cardio4d's GPU raycaster (paper 3.3), a vtkVolumeMapper that draws in an ordinary
 // vtkRenderer next to other props. One full-screen quad runs shaders/raycast.frag, which follows
 // docs/RENDERING.md exactly: pixel rays from the inverse composite projection, clipped to the
-// volume box in index space, the near plane, the clipping planes, the cropping box and the
-// opaque depth; trilinear int16 samples; pre-integrated (front, back) segments composited front
-// to back (eq. 7-8) with early ray termination; jittered start; empty-space leaps; MIP / MinIP.
+// volume box in index space, the near plane, up to 16 clipping planes and the opaque depth, then
+// cut into the pieces VTK's cropping region flags keep (planes in data coordinates); trilinear
+// int16 samples; pre-integrated (front, back) segments composited front to back (eq. 7-8) with
+// early ray termination; jittered start; empty-space leaps; MIP / MinIP.
 //
 // Input: a vtkImageData of one VTK_SHORT component (HU) with origin, spacing and direction
 // matrix (SetInputData / SetInputConnection). Colour and opacity come from the

@@ -1,7 +1,8 @@
 // HWRC (vtkCardiacRaycastMapper) against SOFTRC at equal settings, per docs/RENDERING.md: both
-// must agree within 0.5/255 RMSE. The renderer draws through a vtkFramebufferPass into an RGBA32F
-// target, so the float images are compared as they are; one test also checks the plain 8-bit
-// window, against SOFTRC rounded to 8 bits.
+// must agree within 1e-3/255 RMSE over the volume's footprint (docs/BENCHMARKS.md). The renderer
+// draws through a vtkFramebufferPass into an RGBA32F target, so the float images are compared as
+// they are; one test also checks the plain 8-bit window, against SOFTRC rounded to 8 bits (one
+// level at most).
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
