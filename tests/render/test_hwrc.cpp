@@ -1,7 +1,8 @@
 // HWRC (vtkCardiacRaycastMapper) against SOFTRC at equal settings, per docs/RENDERING.md: both
-// must agree within 0.5/255 RMSE. The renderer draws through a vtkFramebufferPass into an RGBA32F
-// target, so the float images are compared as they are; one test also checks the plain 8-bit
-// window, against SOFTRC rounded to 8 bits.
+// must agree within 1e-3/255 RMSE over the volume's footprint (docs/BENCHMARKS.md). The renderer
+// draws through a vtkFramebufferPass into an RGBA32F target, so the float images are compared as
+// they are; one test also checks the plain 8-bit window, against SOFTRC rounded to 8 bits (one
+// level at most).
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
@@ -30,6 +31,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/CroppingRegions.h"
 #include "core/ImageError.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
@@ -150,6 +152,8 @@ class HwrcScene {
   vtkRenderWindow* window() { return window_; }
   vtkCamera* camera() { return renderer_->GetActiveCamera(); }
   vtkImageData* image() { return image_; }
+  bool floatTarget() const { return floatTarget_; }
+  vtkVolume* prop() { return prop_; }
 
   RgbaImage render() {
     window_->Render();
@@ -209,18 +213,34 @@ RaycastSettings settingsFor(BlendMode blend = BlendMode::Composite) {
   return s;
 }
 
+// HWRC and SOFTRC compute the same image: docs/BENCHMARKS.md states they agree to ~1e-4/255 RMSE
+// over the volume's footprint (background pixels, equal in both, are not counted). The bound
+// leaves float rounding room; a one-sample shift of the schedule or a half-voxel offset
+// costs 1-10/255 on these volumes.
+constexpr double kAgreementRmse = 1e-3;
+
+double footprintRmse(const RgbaImage& a, const RgbaImage& b) {
+  return ImageError::footprint(a, b).rmse;
+}
+
 void expectAgreement(HwrcScene& scene, const Volume& volume, const TransferFunction& tf,
-                     BlendMode blend = BlendMode::Composite, double minCoverage = 0.05) {
+                     BlendMode blend = BlendMode::Composite, double minCoverage = 0.05,
+                     const RaycastSettings& base = RaycastSettings{}) {
   const RgbaImage hw = scene.render();
   ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
-  const RgbaImage sw = scene.softrc(volume, tf, settingsFor(blend));
+  RaycastSettings settings = base;
+  settings.blend = blend;
+  const RgbaImage sw = scene.softrc(volume, tf, settings);
   EXPECT_TRUE(allFinite(hw));
   EXPECT_GT(coverage(sw), minCoverage) << "the view shows too little of the volume to compare";
-  const double rmse = rmse255(hw, sw);
-  EXPECT_LE(rmse, 0.5) << "max difference " << maxDiff255(hw, sw) << "/255";
+  const ImageError e = ImageError::footprint(hw, sw);
+  if (scene.floatTarget())
+    EXPECT_LE(e.rmse, kAgreementRmse) << "max difference " << e.maxAbs << "/255";
+  else  // the GL blends into 8 bits itself: its rounding may differ from SOFTRC's by one level
+    EXPECT_LE(e.maxAbs, 1.0 + 1e-3) << "RMSE " << e.rmse << "/255";
   std::cout << "[ hwrc ] " << ::testing::UnitTest::GetInstance()->current_test_info()->name()
-            << ": RMSE " << rmse << "/255, max " << maxDiff255(hw, sw) << "/255, coverage "
-            << coverage(sw) << "\n";
+            << ": footprint RMSE " << e.rmse << "/255, max " << e.maxAbs << "/255 over " << e.pixels
+            << " pixels, coverage " << coverage(sw) << "\n";
 }
 
 TEST(Hwrc, IsSupportedOnThisGl) {
@@ -466,6 +486,9 @@ TEST(Hwrc, ClippingPlaneHalvesTheImage) {
               std::max(rightDiff, 255.0 * std::abs(clipped.pixel(x, y)[ch] - full.pixel(x, y)[ch]));
       }
   EXPECT_EQ(leftMax, 0.0) << "the clipped half must show only the background";
+  // The kept half is the unclipped image: every ray there runs at x >= centre (the camera sits
+  // on the plane), so a plane applied with the wrong sign, offset or to the kept side fails here.
+  EXPECT_LT(rightDiff, 1e-3) << "the kept half must be the unclipped image";
   EXPECT_GT(coverage(full), 0.08);
   EXPECT_GT(coverage(clipped), 0.03);
   EXPECT_LT(coverage(clipped), coverage(full) * 0.75);
@@ -496,9 +519,117 @@ TEST(Hwrc, CroppingBoxRendersLikeTheCroppedVolume) {
         sub.at(i, j, k) = v.at(i + lo[0], j + lo[1], k + lo[2]);
   const RgbaImage sw = scene.softrc(sub, cardiacTf(), settingsFor());
   EXPECT_GT(coverage(sw), 0.05);
-  EXPECT_LE(rmse255(hw, sw), 0.5) << "max " << maxDiff255(hw, sw);
-  std::cout << "[ hwrc ] cropping: RMSE " << rmse255(hw, sw) << "/255, max " << maxDiff255(hw, sw)
-            << "/255\n";
+  EXPECT_LE(footprintRmse(hw, sw), kAgreementRmse) << "max " << maxDiff255(hw, sw);
+  std::cout << "[ hwrc ] cropping: footprint RMSE " << footprintRmse(hw, sw) << "/255, max "
+            << maxDiff255(hw, sw) << "/255\n";
+}
+
+// The planes are in data coordinates (origin + direction * spacing * index): on a volume whose
+// x and y axes run backwards (direction diag(-1, -1, 1), as LPS readers write), the data box
+// [x0, x1] x [y0, y1] x [z0, z1] holds voxels (n - 1 - i) of the forward indices. Reading the
+// planes as origin + spacing * index (the old code) put the box outside the volume: nothing drew.
+TEST(Hwrc, CroppingPlanesAreDataCoordinatesOfAFlippedVolume) {
+  VolumeGeometry flipped = phantom({40, 40, 40}).geometry();
+  flipped.direction = {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};
+  Volume v(flipped);
+  const Volume forward = phantom({40, 40, 40});
+  for (int k = 0; k < 40; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i) v.at(i, j, k) = forward.at(i, j, k);
+  HwrcScene scene(v, 96, 96);
+  const int lo[3] = {5, 8, 3}, hi[3] = {30, 35, 33};
+  const Vec3 a = flipped.voxelToWorld({double(lo[0]), double(lo[1]), double(lo[2])});
+  const Vec3 b = flipped.voxelToWorld({double(hi[0]), double(hi[1]), double(hi[2])});
+  const double planes[6] = {a[0], b[0], a[1], b[1], a[2], b[2]};
+  scene.mapper()->CroppingOn();
+  scene.mapper()->SetCroppingRegionPlanes(planes);
+  const RgbaImage hw = scene.render();
+  VolumeGeometry cropped = flipped;
+  for (int ax = 0; ax < 3; ++ax) cropped.dimensions[ax] = hi[ax] - lo[ax] + 1;
+  cropped.origin = a;
+  Volume sub(cropped);
+  for (int k = 0; k < cropped.dimensions[2]; ++k)
+    for (int j = 0; j < cropped.dimensions[1]; ++j)
+      for (int i = 0; i < cropped.dimensions[0]; ++i)
+        sub.at(i, j, k) = v.at(i + lo[0], j + lo[1], k + lo[2]);
+  const RgbaImage sw = scene.softrc(sub, cardiacTf(), settingsFor());
+  EXPECT_GT(coverage(sw), 0.05);
+  EXPECT_LE(footprintRmse(hw, sw), kAgreementRmse) << "max " << maxDiff255(hw, sw);
+}
+
+// Every region flag VTK defines, on an oblique volume (the planes cut it at an angle), against
+// SOFTRC given the same cropping. Before the flags were honoured, fence and cross rendered as the
+// subvolume and the planes ignored the direction matrix: both fail here by 10-100/255.
+TEST(Hwrc, CroppingRegionFlagsOnAnObliqueVolumeMatchSoftrc) {
+  const Volume v = phantom({40, 36, 32}, {1.0, 1.1, 1.2}, obliqueDirection());
+  HwrcScene scene(v, 96, 96);
+  const double* bounds = scene.mapper()->GetBounds();
+  std::array<double, 6> planes;
+  for (int a = 0; a < 3; ++a) {
+    const double centre = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+    const double half = 0.15 * (bounds[2 * a + 1] - bounds[2 * a]);
+    planes[2 * a] = centre + half;  // either order is allowed
+    planes[2 * a + 1] = centre - half;
+  }
+  const RgbaImage full = scene.render();
+  scene.mapper()->CroppingOn();
+  scene.mapper()->SetCroppingRegionPlanes(planes.data());
+  std::vector<RgbaImage> images;
+  for (int flags : {CroppingRegions::kSubVolume, CroppingRegions::kFence,
+                    CroppingRegions::kInvertedFence, CroppingRegions::kCross,
+                    CroppingRegions::kInvertedCross, (1 << 0) | (1 << 4) | (1 << 14) | (1 << 26)}) {
+    SCOPED_TRACE(flags);
+    scene.mapper()->SetCroppingRegionFlags(flags);
+    RaycastSettings cropped;
+    cropped.cropping.emplace(planes, flags);
+    expectAgreement(scene, v, cardiacTf(), BlendMode::Composite, 0.01, cropped);
+    images.push_back(scene.render());
+    EXPECT_GT(maxDiff255(images.back(), full), 20.0) << "the cropping must remove something";
+  }
+  for (std::size_t i = 1; i < images.size(); ++i)
+    EXPECT_GT(maxDiff255(images[i], images[0]), 20.0) << "flags " << i << " drew the subvolume";
+  // MIP over the kept pieces only.
+  scene.mapper()->SetCroppingRegionFlagsToFence();
+  scene.mapper()->SetBlendModeToMaximumIntensity();
+  RaycastSettings fence;
+  fence.cropping.emplace(planes, CroppingRegions::kFence);
+  expectAgreement(scene, v, cardiacTf(), BlendMode::Mip, 0.02, fence);
+}
+
+// VTK's own mappers take 6 clipping planes; HWRC takes 16 and refuses more by name.
+TEST(Hwrc, UsesSixteenClippingPlanesAndRefusesMore) {
+  const Volume v = phantom({40, 40, 40});
+  HwrcScene scene(v, 96, 96);
+  const Vec3 c = v.geometry().voxelToWorld({20, 20, 20});
+  auto plane = [&](double nx, double ny, double nz, double offset) {
+    vtkNew<vtkPlane> p;
+    p->SetOrigin(c[0] + offset * nx, c[1] + offset * ny, c[2] + offset * nz);
+    p->SetNormal(nx, ny, nz);
+    return vtkSmartPointer<vtkPlane>(p.GetPointer());
+  };
+  // Two planes that cut (x >= centre, y <= centre + 5), alone and as the last two of 16.
+  vtkNew<vtkPlaneCollection> cutting, sixteen;
+  cutting->AddItem(plane(1, 0, 0, 0));
+  cutting->AddItem(plane(0, -1, 0, -5));
+  for (int i = 0; i < 14; ++i) sixteen->AddItem(plane(0, 0, 1, -200.0 - i));  // keep everything
+  sixteen->AddItem(plane(1, 0, 0, 0));
+  sixteen->AddItem(plane(0, -1, 0, -5));
+  scene.mapper()->SetClippingPlanes(cutting);
+  const RgbaImage two = scene.render();
+  scene.mapper()->SetClippingPlanes(sixteen);
+  const RgbaImage all = scene.render();
+  ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
+  scene.mapper()->SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));
+  const RgbaImage none = scene.render();
+  EXPECT_GT(maxDiff255(none, two), 20.0);
+  EXPECT_LT(maxDiff255(all, two), 1e-3) << "planes 15 and 16 must cut like planes 1 and 2";
+  sixteen->AddItem(plane(0, 1, 0, -300));
+  scene.mapper()->SetClippingPlanes(sixteen);
+  const RgbaImage refused = scene.render();
+  EXPECT_NE(scene.mapper()->GetLastError().find("17 clipping planes given, at most 16"),
+            std::string::npos)
+      << scene.mapper()->GetLastError();
+  EXPECT_EQ(coverage(refused), 0.0);
 }
 
 // A flat tissue face (k >= 16) in air, a white transfer function and the property's default
@@ -546,6 +677,97 @@ TEST(Hwrc, ShadingLeavesAFaceOnSurfaceAndDarkensAnObliqueOne) {
   const double sumFlat = volumeRed(obliqueFlat), sumLit = volumeRed(obliqueLit);
   EXPECT_GT(sumFlat, 0.0);
   EXPECT_LT(sumLit, 0.8 * sumFlat);
+}
+
+// Against an analytic Lambertian sphere (SOFTRC has no shading): a radial HU field around a
+// world-space centre on an anisotropic, oblique grid, an opaque shell at HU 300, a white transfer
+// function and pure diffuse light (ambient 0, diffuse 1, specular 0). The headlight makes a pixel
+// whose ray passes at distance rho from the centre |cos| = sqrt(1 - rho^2 / r^2) bright, r the
+// radius where the light is emitted. Catches
+// an unshaded image (1 everywhere), normals taken in index space without the spacing and
+// direction (the oblique grid tilts them), a one-sided or unnormalised normal.
+TEST(Hwrc, ShadingMatchesAnAnalyticLambertianSphere) {
+  VolumeGeometry g;
+  g.dimensions = {48, 40, 36};
+  g.spacing = {0.8, 1.0, 1.25};
+  g.direction = obliqueDirection();
+  g.origin = {-10.0, 5.0, 20.0};
+  Volume v(g);
+  const Vec3 centre = g.voxelToWorld({23.5, 19.5, 17.5});
+  const double radius = 14.0;
+  for (int k = 0; k < 36; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 48; ++i) {
+        const Vec3 p = g.voxelToWorld({double(i), double(j), double(k)});
+        const double r = std::sqrt((p[0] - centre[0]) * (p[0] - centre[0]) +
+                                   (p[1] - centre[1]) * (p[1] - centre[1]) +
+                                   (p[2] - centre[2]) * (p[2] - centre[2]));
+        v.at(i, j, k) =
+            static_cast<int16_t>(std::clamp(300.0 + 100.0 * (radius - r), -1000.0, 1000.0));
+      }
+  constexpr int kSize = 96;
+  HwrcScene scene(v, kSize, kSize);
+  TransferFunction tf;
+  tf.addOpacity(-1024, 0.0);
+  tf.addOpacity(250, 0.0);
+  tf.addOpacity(350, 0.999);
+  tf.addColor(-1024, {1.0, 1.0, 1.0});
+  scene.mapper()->SetTransferFunction(tf);
+  scene.mapper()->SetEmptySpaceSkipping(false);
+  vtkVolumeProperty* property = scene.prop()->GetProperty();
+  property->SetAmbient(0.0);
+  property->SetDiffuse(1.0);
+  property->SetSpecular(0.0);
+  vtkCamera* camera = scene.camera();
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(1.2 * radius);
+  camera->SetFocalPoint(centre.data());
+  camera->SetPosition(centre[0] + 30.0, centre[1] - 80.0, centre[2] + 40.0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetClippingRange(1.0, 300.0);
+  const RayCamera rays = rayCamera(camera, kSize, kSize);
+  auto errorAgainstLambert = [&](const RgbaImage& image, int& checked) {
+    double worst = 0.0;
+    checked = 0;
+    for (int py = 0; py < kSize; ++py)
+      for (int px = 0; px < kSize; ++px) {
+        const Ray ray = rays.pixelRay(px, py);
+        Vec3 toCentre{centre[0] - ray.origin[0], centre[1] - ray.origin[1],
+                      centre[2] - ray.origin[2]};
+        const double along = toCentre[0] * ray.direction[0] + toCentre[1] * ray.direction[1] +
+                             toCentre[2] * ray.direction[2];
+        double rho2 = 0;
+        for (int a = 0; a < 3; ++a) rho2 += std::pow(toCentre[a] - along * ray.direction[a], 2);
+        if (rho2 > std::pow(0.85 * radius, 2)) continue;  // the rim: grazing rays
+        const float* p = image.pixel(px, py);
+        const double alpha = p[3];
+        if (alpha < 0.99) {
+          ADD_FAILURE() << "pixel " << px << "," << py << " is not opaque: " << alpha;
+          return 1.0;
+        }
+        // The light comes from the shell r in [R - 0.5, R + 0.5] (HU 350 to 250) where the
+        // opacity rises: a weighted mean of |cos| over it lies between its two ends' values.
+        const double lambertInner = std::sqrt(1.0 - rho2 / std::pow(radius - 0.5, 2));
+        const double lambertOuter = std::sqrt(1.0 - rho2 / std::pow(radius + 0.5, 2));
+        for (int ch = 0; ch < 3; ++ch) {
+          const double colour = (p[ch] - (1.0 - alpha) * kBackground[ch]) / alpha;
+          worst = std::max({worst, lambertInner - colour, colour - lambertOuter});
+        }
+        ++checked;
+      }
+    return worst;
+  };
+  int checked = 0;
+  scene.mapper()->SetShading(true);
+  const double lit = errorAgainstLambert(scene.render(), checked);
+  ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
+  EXPECT_GT(checked, 1500);
+  scene.mapper()->SetShading(false);
+  const double flat = errorAgainstLambert(scene.render(), checked);
+  std::cout << "[ hwrc ] Lambertian sphere: largest step outside the shell's |cos| range " << lit
+            << " over " << checked << " pixels (unshaded: " << flat << ")\n";
+  EXPECT_LT(lit, 0.01);
+  EXPECT_GT(flat, 0.3) << "the unshaded image must fail the same check";
 }
 
 TEST(Hwrc, EmptySpaceSkippingChangesLessThanOneLevel) {
@@ -605,18 +827,23 @@ TEST(Hwrc, RefusesNonInt16InputWithoutCrashing) {
 }
 
 TEST(Hwrc, BoundsAreTheWorldBoxOfVoxelCentres) {
+  // The expected box, from the corners through the direction matrix by hand: it must be equal,
+  // not merely contain the corners (an unrotated or padded box would contain them too).
   const Volume v = phantom({10, 20, 30}, {0.5, 1.0, 2.0}, obliqueDirection());
   vtkNew<vtkCardiacRaycastMapper> mapper;
   auto image = toVtkImage(v);
   mapper->SetInputData(image);
   const double* b = mapper->GetBounds();
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p = v.geometry().voxelToWorld(
-        {corner & 1 ? 9.0 : 0.0, corner & 2 ? 19.0 : 0.0, corner & 4 ? 29.0 : 0.0});
-    for (int a = 0; a < 3; ++a) {
-      EXPECT_GE(p[a], b[2 * a] - 1e-9);
-      EXPECT_LE(p[a], b[2 * a + 1] + 1e-9);
+  const Mat3 d = obliqueDirection();
+  const Vec3 extent{9 * 0.5, 19 * 1.0, 29 * 2.0};
+  for (int a = 0; a < 3; ++a) {
+    double lo = v.geometry().origin[a], hi = lo;
+    for (int c = 0; c < 3; ++c) {
+      const double edge = d[a][c] * extent[c];
+      (edge < 0 ? lo : hi) += edge;
     }
+    EXPECT_NEAR(b[2 * a], lo, 1e-9) << "axis " << a;
+    EXPECT_NEAR(b[2 * a + 1], hi, 1e-9) << "axis " << a;
   }
 }
 
