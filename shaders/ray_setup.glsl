@@ -8,7 +8,7 @@ uniform vec2 viewportSize;
 uniform vec3 boxLow;   // index-space box: [0, n-1] narrowed by the cropping planes
 uniform vec3 boxHigh;
 uniform int clipPlaneCount;
-uniform vec4 clipPlanes[16];  // world (n, d): points with dot(n, x) + d >= 0 are kept
+uniform vec4 clipPlanes[16];  // RaycastUniforms::kMaxClippingPlanes; world (n, d): dot(n, x) + d >= 0 kept
 uniform sampler2D opaqueDepth;
 
 struct Ray {

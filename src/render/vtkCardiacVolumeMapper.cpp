@@ -3,9 +3,8 @@
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkMath.h>
-#include <vtkPointData.h>
-
 #include <vtkPlaneCollection.h>
+#include <vtkPointData.h>
 
 #include <algorithm>
 #include <array>
