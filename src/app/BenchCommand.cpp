@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
+#include "NanOption.h"
 #include "Command.h"
 #include "render/BenchmarkPlot.h"
 #include "render/CineBenchmark.h"
@@ -24,7 +25,7 @@ const char* kUsage =
     "usage: cardio4d bench [--suite raycast|quick] [--json] [--plot FILE.png]\n"
     "                      [--size WxH] [--views N] [--repeats N] [--steps a,b,...]\n"
     "                      [--mappers a,b,...] [--presets a,b,...] [--datasets name=INPUT;...]\n"
-    "                      [--head PATH] [--from RUN.jsonl]\n"
+    "                      [--head PATH] [--from RUN.jsonl] [--nan replace|refuse]\n"
     "Sweeps every mapper over the sampling step on the same data and camera orbit, measures\n"
     "each image against the converged reference and prints ms, fps, RMSE, max and PSNR\n"
     "(0..255 scale), then per data set each mapper's fastest setting with RMSE <= 1/255 and\n"
@@ -78,6 +79,7 @@ void applyOverrides(const ArgParser& args, RaycastSuiteConfig& c) {
       c.datasets.push_back({item.substr(0, eq), item.substr(eq + 1)});
     }
   }
+  for (BenchmarkDataset& d : c.datasets) d.nan = nanOption(args);
 }
 
 void printRow(const BenchmarkRecord& r) {
@@ -183,6 +185,7 @@ void applyCineOverrides(const ArgParser& args, CineSuiteConfig& c) {
       c.datasets.push_back({item.substr(0, eq), item.substr(eq + 1)});
     }
   }
+  for (BenchmarkDataset& d : c.datasets) d.nan = nanOption(args);
 }
 
 nlohmann::json cineJson(const CineRecord& r) {
@@ -354,7 +357,7 @@ int runInterpolationBench(const ArgParser& args, bool json) {
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head", "from", "frames", "phantom", "phases"},
+                        "datasets", "head", "from", "frames", "phantom", "phases", "nan"},
                        {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;

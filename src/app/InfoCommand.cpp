@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
+#include "NanOption.h"
 #include "Command.h"
 #include "io/SeriesLoader.h"
 
@@ -11,12 +12,14 @@ namespace cardio {
 namespace {
 
 const char* const kUsage =
-    "usage: cardio4d info INPUT [--json]\n\n"
+    "usage: cardio4d info INPUT [--json] [--nan replace|refuse]\n\n"
     "Prints the dimensions, spacing, origin and direction of INPUT, its phases with their\n"
     "R-R positions, the R-R interval, the HU range per phase and overall, and its memory size.\n"
     "INPUT is a 4D folder (manifest.json), a .mha/.mhd/.nrrd/.nii/.nii.gz file, or\n"
     "phantom:[key=value,...].\n"
-    "  --json  print one JSON object\n";
+    "  --json  print one JSON object\n"
+    "  --nan   NaN/Inf voxels of a float file: replace (default: the lowest finite value, with\n"
+    "          a warning that counts them) or refuse (the file is not loaded)\n";
 
 struct SeriesInfo {
   std::vector<int> phaseMin, phaseMax;
@@ -77,7 +80,7 @@ void printJson(const std::string& input, const PhaseSeries& series, const Series
 }
 
 int runInfo(const std::vector<std::string>& argv) {
-  const ArgParser args(argv, {}, {"json"});
+  const ArgParser args(argv, {"nan"}, {"json"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -85,7 +88,7 @@ int runInfo(const std::vector<std::string>& argv) {
   if (args.positionals().size() != 1)
     throw UsageError(std::string("expected exactly one INPUT\n") + kUsage);
   const std::string& input = args.positionals().front();
-  const PhaseSeries series = loadSeries(input);
+  const PhaseSeries series = loadSeries(input, nanOption(args));
   const SeriesInfo info = measure(series);
   if (args.has("json"))
     printJson(input, series, info);

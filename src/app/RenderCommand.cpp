@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
+#include "NanOption.h"
 #include "Command.h"
 #include "io/ImageFile.h"
 #include "io/SeriesLoader.h"
@@ -17,11 +18,13 @@ const char* kUsage =
     "usage: cardio4d render INPUT --out FILE.png|.exr [--phase K | --time T] [--mapper M]\n"
     "                [--step S] [--size WxH] [--view azimuth,elevation,zoom[,parallel]]\n"
     "                [--tf PRESET] [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
-    "                [--repeats N] [--json]\n"
+    "                [--repeats N] [--nan replace|refuse] [--json]\n"
     "  --phase K   phase K of the series (default 0)\n"
     "  --time T    cardiac time T, a fraction of R-R in [0, 1): hwrc blends the two phases\n"
     "              bracketing it (temporal interpolation); the other mappers render the\n"
-    "              nearer phase and say so on stderr\n";
+    "              nearer phase and say so on stderr\n"
+    "  --nan       NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
+    "              with a warning that counts them) or refuse (the file is not loaded)\n";
 
 void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
@@ -40,10 +43,10 @@ void parseSize(const std::string& text, int& width, int& height) {
 }
 
 int runRender(const std::vector<std::string>& args) {
-  const ArgParser p(
-      args,
-      {"out", "phase", "time", "mapper", "step", "size", "view", "tf", "blend", "repeats", "ert"},
-      {"json", "no-jitter"});
+  const ArgParser p(args,
+                    {"out", "phase", "time", "mapper", "step", "size", "view", "tf", "blend",
+                     "repeats", "ert", "nan"},
+                    {"json", "no-jitter"});
   if (p.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -79,7 +82,7 @@ int runRender(const std::vector<std::string>& args) {
     request.cardiacTime = t;
   }
 
-  const PhaseSeries series = loadSeries(p.positionals()[0]);
+  const PhaseSeries series = loadSeries(p.positionals()[0], nanOption(p));
   const int phase = p.integer("phase", 0);
   if (phase < 0 || static_cast<std::size_t>(phase) >= series.size())
     throw UsageError("--phase " + std::to_string(phase) + " out of range: " + p.positionals()[0] +

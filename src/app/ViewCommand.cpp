@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ArgParser.h"
+#include "NanOption.h"
 #include "Command.h"
 #include "ViewHeadless.h"
 #include "io/SeriesLoader.h"
@@ -20,7 +21,7 @@ namespace {
 
 constexpr const char* usage =
     "usage: cardio4d view [INPUT] [--stereo MODE] [--headless] [--out DIR] [--frames N]\n"
-    "                     [--size WxH] [--mapper NAME]\n"
+    "                     [--size WxH] [--mapper NAME] [--nan replace|refuse]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
     "  --headless   render phases offscreen to PNG instead of opening the window\n"
@@ -29,6 +30,8 @@ constexpr const char* usage =
     "  --size WxH   window or image size (default 1200x900 window, 512x512 images)\n"
     "  --mapper     hwrc|vtk-gpu|softrc: our GPU raycaster (default), VTK's, or the CPU one\n"
     "               (softrc is used where the GL cannot run hwrc)\n"
+    "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
+    "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
     "keys: space pause/resume, left/right step a phase when paused, m next mapper, q/Esc quit\n";
 
@@ -87,7 +90,7 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 #endif
 
 int runView(const std::vector<std::string>& argv) {
-  ArgParser args(argv, {"stereo", "out", "frames", "size", "exit-after-frames", "mapper"},
+  ArgParser args(argv, {"stereo", "out", "frames", "size", "exit-after-frames", "mapper", "nan"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -98,6 +101,7 @@ int runView(const std::vector<std::string>& argv) {
   const std::string input = args.positionals().empty() ? "phantom:" : args.positionals()[0];
   const bool quadBuffer = wantsQuadBuffer(args.value("stereo", "off"));
   const SceneMapper mapper = parseMapper(args.value("mapper", "hwrc"));
+  const NanPolicy nan = nanOption(args);
   const std::optional<Size> size =
       args.has("size") ? std::optional<Size>(parseSize(*args.value("size"))) : std::nullopt;
   HeadlessViewOptions headless;
@@ -126,7 +130,7 @@ int runView(const std::vector<std::string>& argv) {
         "no display: run under xvfb-run, e.g. xvfb-run -a cardio4d view --headless");
 
   // Shared with HWRC, which keeps every phase on the GPU: no second copy of the voxels.
-  CardiacScene scene(std::make_shared<const PhaseSeries>(loadSeries(input)));
+  CardiacScene scene(std::make_shared<const PhaseSeries>(loadSeries(input, nan)));
   // The workstation opens on the heart alone (ribs, sternum and spine cropped away), shaded.
   scene.setCropToHeart(true);
   scene.setShading(true);

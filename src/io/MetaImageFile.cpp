@@ -132,7 +132,7 @@ std::string header(const VolumeGeometry& g, const std::string& dataFile) {
 
 }  // namespace
 
-Volume MetaImageFile::read(const std::string& path) {
+Volume MetaImageFile::read(const std::string& path, NanPolicy nan) {
   const HeaderFields h = readHeader(path);
   const VolumeGeometry g = geometry(h, path);
   checkData(h, g, VoxelType::metaImage(h.get("ElementType"), path), path);
@@ -150,7 +150,7 @@ Volume MetaImageFile::read(const std::string& path) {
                                 std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
                                 " voxels, the header says " + g.describe());
   VtkImageGeometry::apply(image, g);  // the header's doubles and direction, which VTK 9.1 drops
-  return fromVtkImage(image, path);
+  return fromVtkImage(image, path, nan);
 }
 
 void MetaImageFile::write(const Volume& volume, const std::string& path, bool detached) {

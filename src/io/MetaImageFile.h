@@ -6,12 +6,13 @@
 #include <string>
 
 #include "core/Volume.h"
+#include "io/NanPolicy.h"
 
 namespace cardio {
 
 class MetaImageFile {
  public:
-  static Volume read(const std::string& path);
+  static Volume read(const std::string& path, NanPolicy nan = NanPolicy::Replace);
   // int16 voxels and geometry bit-exact; `detached` puts the voxels in a .raw file beside the
   // header (.mhd), else after it (.mha).
   static void write(const Volume& volume, const std::string& path, bool detached);

@@ -201,7 +201,7 @@ vtkSmartPointer<vtkImageData> interleaved(const std::vector<const Volume*>& volu
 
 }  // namespace
 
-VolumeStack NiftiFile::read(const std::string& path) {
+VolumeStack NiftiFile::read(const std::string& path, NanPolicy nan) {
   vtkNew<vtkNIFTIImageReader> reader;
   VtkErrorLog log;
   log.watch(reader);
@@ -228,7 +228,7 @@ VolumeStack NiftiFile::read(const std::string& path) {
   stack.timing = timing(header, phases, path);
   for (std::size_t k = 0; k < phases; ++k) {
     stack.volumes.push_back(fromVtkImageComponent(
-        image, static_cast<int>(k), VolumeStack::phaseSource(path, k, phases), rescale));
+        image, static_cast<int>(k), VolumeStack::phaseSource(path, k, phases), rescale, nan));
     if (reader->GetQFac() < 0) reverseSlices(stack.volumes.back());
   }
   return stack;

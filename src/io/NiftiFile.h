@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "io/NanPolicy.h"
 #include "io/VolumeStack.h"
 
 namespace cardio {
 
 class NiftiFile {
  public:
-  static VolumeStack read(const std::string& path);
+  static VolumeStack read(const std::string& path, NanPolicy nan = NanPolicy::Replace);
   // `volumes` (at least one, all of the first's geometry, as VolumeFile::write checks) as int16,
   // geometry to float precision; unequal R-R positions that do not fit the description are
   // refused.

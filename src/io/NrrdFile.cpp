@@ -214,13 +214,13 @@ std::vector<char> readData(const HeaderFields& h, std::uint64_t needed, const st
 }
 
 Volume phaseVolume(char* voxels, const VolumeGeometry& g, const VoxelType& type,
-                   const std::string& source) {
+                   const std::string& source, NanPolicy nan) {
   auto image = vtkSmartPointer<vtkImageData>::New();
   VtkImageGeometry::apply(image, g);
   auto scalars = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type.vtkType));
   scalars->SetVoidArray(voxels, static_cast<vtkIdType>(g.voxelCount()), 1);
   image->GetPointData()->SetScalars(scalars);
-  return fromVtkImage(image, source);
+  return fromVtkImage(image, source, nan);
 }
 
 std::string vector3(const Vec3& v) {
@@ -261,7 +261,7 @@ std::string header(const VolumeGeometry& g, std::size_t phases, const CardiacTim
 
 }  // namespace
 
-VolumeStack NrrdFile::read(const std::string& path) {
+VolumeStack NrrdFile::read(const std::string& path, NanPolicy nan) {
   const HeaderFields h = readHeader(path);
   for (const char* field : {"type", "dimension", "sizes", "encoding"})
     if (!h.has(field)) throw std::invalid_argument(path + ": NRRD header lacks '" + field + "'");
@@ -285,7 +285,7 @@ VolumeStack NrrdFile::read(const std::string& path) {
   stack.timing = timing(h, phases, path);
   for (std::size_t k = 0; k < phases; ++k)
     stack.volumes.push_back(phaseVolume(data.data() + k * volumeBytes, g, type,
-                                        VolumeStack::phaseSource(path, k, phases)));
+                                        VolumeStack::phaseSource(path, k, phases), nan));
   return stack;
 }
 

@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "io/NanPolicy.h"
 #include "io/VolumeStack.h"
 
 namespace cardio {
 
 class NrrdFile {
  public:
-  static VolumeStack read(const std::string& path);
+  static VolumeStack read(const std::string& path, NanPolicy nan = NanPolicy::Replace);
   // `volumes` (at least one, all of the first's geometry, as VolumeFile::write checks) as int16
   // with "space directions" and "space origin" in LPS, so the geometry round-trips bit-exact;
   // more than one makes a 4D file on a "list" axis, `timing` stored with it.

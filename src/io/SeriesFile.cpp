@@ -80,22 +80,22 @@ std::string phaseFileName(std::size_t k, std::size_t count, VolumeFormat format)
 
 }  // namespace
 
-PhaseSeries SeriesFile::read(const std::string& path) {
-  return fs::is_directory(path) ? readFolder(path) : readFile(path);
+PhaseSeries SeriesFile::read(const std::string& path, NanPolicy nan) {
+  return fs::is_directory(path) ? readFolder(path, nan) : readFile(path, nan);
 }
 
-PhaseSeries SeriesFile::readFolder(const std::string& folder) {
+PhaseSeries SeriesFile::readFolder(const std::string& folder, NanPolicy nan) {
   const std::string manifest = (fs::path(folder) / kManifestName).string();
   const json m = readManifest(folder, manifest);
   const std::vector<ManifestPhase> phases = manifestPhases(m, folder, manifest);
   PhaseSeries series(manifestInterval(m, manifest));
   for (const ManifestPhase& p : phases)
-    series.add(VolumeFile::readVolume(p.file), p.rrPercent, p.file);
+    series.add(VolumeFile::readVolume(p.file, nan), p.rrPercent, p.file);
   return series;
 }
 
-PhaseSeries SeriesFile::readFile(const std::string& path) {
-  VolumeStack stack = VolumeFile::read(path);
+PhaseSeries SeriesFile::readFile(const std::string& path, NanPolicy nan) {
+  VolumeStack stack = VolumeFile::read(path, nan);
   const std::size_t n = stack.volumes.size();
   if (stack.timing.rrIntervalMs && !(*stack.timing.rrIntervalMs > 0))
     throw std::invalid_argument(path + ": stored R-R interval must be positive");

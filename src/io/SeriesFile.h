@@ -22,9 +22,10 @@ class SeriesFile {
   static constexpr const char* kManifestName = "manifest.json";
 
   // A folder (with manifest.json) or a volume file.
-  static PhaseSeries read(const std::string& path);
-  static PhaseSeries readFolder(const std::string& folder);
-  static PhaseSeries readFile(const std::string& path);
+  // NaN/Inf voxels follow `nan` (io/NanPolicy.h).
+  static PhaseSeries read(const std::string& path, NanPolicy nan = NanPolicy::Replace);
+  static PhaseSeries readFolder(const std::string& folder, NanPolicy nan = NanPolicy::Replace);
+  static PhaseSeries readFile(const std::string& path, NanPolicy nan = NanPolicy::Replace);
 
   // Creates `folder` if needed; writes phase_00.<ext> ... and manifest.json. Returns the paths
   // written, manifest last.

@@ -2,14 +2,16 @@
 // Turns a command-line INPUT into a 4D series: `phantom:[key=value,...]`, a 4D folder (one
 // volume per phase + manifest.json), a single 4D NRRD/NIfTI, or one 3D volume (a series of
 // one phase). Errors name the file and what is wrong (std::invalid_argument / runtime_error).
+// NaN/Inf voxels of a file follow `nan` (io/NanPolicy.h, the commands' `--nan`).
 #include <string>
 #include <vector>
 
 #include "core/PhaseSeries.h"
+#include "io/NanPolicy.h"
 
 namespace cardio {
 
-PhaseSeries loadSeries(const std::string& input);
+PhaseSeries loadSeries(const std::string& input, NanPolicy nan = NanPolicy::Replace);
 
 // Writes `series` to `path`: one .nrrd/.nii/.nii.gz file (.mha/.mhd for a single phase), or
 // else a folder of `phaseFormat` files ("mha", "mhd", "nrrd", "nii", "nii.gz") plus

@@ -78,27 +78,27 @@ VolumeFormat VolumeFile::parseFormat(const std::string& extension) {
                               "' (expected mha, mhd, nrrd, nii or nii.gz)");
 }
 
-VolumeStack VolumeFile::read(const std::string& path) {
+VolumeStack VolumeFile::read(const std::string& path, NanPolicy nan) {
   const VolumeFormat format = formatOf(path);
   RawFile::requireFile(path);
   switch (format) {
     case VolumeFormat::MetaImage:
     case VolumeFormat::MetaImageDetached: {
       VolumeStack stack;
-      stack.volumes.push_back(MetaImageFile::read(path));
+      stack.volumes.push_back(MetaImageFile::read(path, nan));
       return stack;
     }
     case VolumeFormat::Nrrd:
-      return NrrdFile::read(path);
+      return NrrdFile::read(path, nan);
     case VolumeFormat::Nifti:
     case VolumeFormat::NiftiGz:
-      return NiftiFile::read(path);
+      return NiftiFile::read(path, nan);
   }
   return {};
 }
 
-Volume VolumeFile::readVolume(const std::string& path) {
-  VolumeStack stack = read(path);
+Volume VolumeFile::readVolume(const std::string& path, NanPolicy nan) {
+  VolumeStack stack = read(path, nan);
   if (stack.volumes.size() != 1)
     throw std::invalid_argument(path + ": holds " + std::to_string(stack.volumes.size()) +
                                 " phases, expected one 3D volume");

@@ -7,12 +7,14 @@
 // MetaImageFile, NrrdFile or NiftiFile, with every problem reported as
 // std::invalid_argument naming the file: missing, truncated (checked against
 // the file size, since VTK's readers do not report it), impossible dimensions,
-// unsupported voxel type, NaN/Inf voxels (refused, naming the voxel, never
-// replaced).
+// unsupported voxel type. NaN/Inf voxels follow `nan` (io/NanPolicy.h):
+// replaced by the lowest finite value with a warning, or refused naming the
+// voxel. docs/ORIENTATION.md says how each format's axes map to LPS.
 #include <string>
 #include <vector>
 
 #include "core/Volume.h"
+#include "io/NanPolicy.h"
 #include "io/VolumeStack.h"
 
 namespace cardio {
@@ -33,9 +35,9 @@ class VolumeFile {
     return format != VolumeFormat::MetaImage && format != VolumeFormat::MetaImageDetached;
   }
 
-  static VolumeStack read(const std::string& path);
+  static VolumeStack read(const std::string& path, NanPolicy nan = NanPolicy::Replace);
   // Exactly one 3D volume: a 4D file is refused.
-  static Volume readVolume(const std::string& path);
+  static Volume readVolume(const std::string& path, NanPolicy nan = NanPolicy::Replace);
 
   // int16 voxels bit-exact, geometry exact (NIfTI: to float precision). More
   // than one volume makes a 4D file (NRRD, NIfTI only); `timing` is stored

@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
+#include <limits>
 #include <stdexcept>
 
 namespace cardio {
@@ -57,6 +59,31 @@ std::string voxelName(const VolumeGeometry& g, std::size_t index) {
          std::to_string(index / (nx * ny)) + ")";
 }
 
+// The lowest finite calibrated value and how many values are NaN or infinite; refuses, naming
+// the first such voxel, unless `nan` says to replace them.
+double lowestFinite(vtkDataArray* scalars, int component, const VoxelRescale& rescale,
+                    const VolumeGeometry& g, NanPolicy nan, const std::string& source,
+                    std::size_t& nonFinite) {
+  double lowest = std::numeric_limits<double>::infinity();
+  nonFinite = 0;
+  for (std::size_t i = 0; i < g.voxelCount(); ++i) {
+    const double v = scalars->GetComponent(static_cast<vtkIdType>(i), component) * rescale.slope +
+                     rescale.intercept;
+    if (std::isfinite(v)) {
+      lowest = std::min(lowest, v);
+      continue;
+    }
+    if (nan == NanPolicy::Refuse)
+      throw std::invalid_argument(source + ": " + voxelName(g, i) +
+                                  " is NaN or infinite (refused by --nan refuse: fix the file or "
+                                  "mask it)");
+    ++nonFinite;
+  }
+  if (!std::isfinite(lowest))
+    throw std::invalid_argument(source + ": every voxel is NaN or infinite");
+  return lowest;
+}
+
 }  // namespace
 
 vtkSmartPointer<vtkImageData> toVtkImage(const Volume& volume) {
@@ -68,18 +95,18 @@ vtkSmartPointer<vtkImageData> toVtkImage(const Volume& volume) {
   return image;
 }
 
-Volume fromVtkImage(vtkImageData* image, const std::string& source) {
+Volume fromVtkImage(vtkImageData* image, const std::string& source, NanPolicy nan) {
   if (image && image->GetPointData() && image->GetPointData()->GetScalars()) {
     const int components = image->GetPointData()->GetScalars()->GetNumberOfComponents();
     if (components != 1)
       throw std::invalid_argument(source + ": expected one scalar component per voxel, got " +
                                   std::to_string(components) + " (RGB, vector or complex data)");
   }
-  return fromVtkImageComponent(image, 0, source);
+  return fromVtkImageComponent(image, 0, source, {}, nan);
 }
 
 Volume fromVtkImageComponent(vtkImageData* image, int component, const std::string& source,
-                             const VoxelRescale& rescale) {
+                             const VoxelRescale& rescale, NanPolicy nan) {
   if (!image || !image->GetPointData() || !image->GetPointData()->GetScalars())
     throw std::invalid_argument(source + ": no voxel data");
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
@@ -98,13 +125,19 @@ Volume fromVtkImageComponent(vtkImageData* image, int component, const std::stri
     std::memcpy(volume.data(), scalars->GetVoidPointer(0), g.voxelCount() * sizeof(int16_t));
     return volume;
   }
+  std::size_t nonFinite = 0;
+  const bool floating = type == VTK_FLOAT || type == VTK_DOUBLE;
+  const double lowest =
+      floating ? lowestFinite(scalars, component, rescale, g, nan, source, nonFinite) : 0.0;
+  if (nonFinite > 0)
+    std::cerr << "warning: " << source << ": " << nonFinite << " of " << g.voxelCount()
+              << " voxels are NaN or infinite; replaced by the lowest finite value, " << lowest
+              << " (--nan refuse keeps such files out)\n";
   int16_t* out = volume.data();
   for (std::size_t i = 0; i < g.voxelCount(); ++i) {
-    const double v = scalars->GetComponent(static_cast<vtkIdType>(i), component) * rescale.slope +
-                     rescale.intercept;
-    if (!std::isfinite(v))
-      throw std::invalid_argument(source + ": " + voxelName(g, i) +
-                                  " is NaN or infinite (refused: fix the file or mask it)");
+    double v = scalars->GetComponent(static_cast<vtkIdType>(i), component) * rescale.slope +
+               rescale.intercept;
+    if (!std::isfinite(v)) v = lowest;
     const double r = std::round(v);
     if (r < -32768 || r > 32767)
       throw std::invalid_argument(source + ": " + voxelName(g, i) + " value " + std::to_string(v) +

@@ -6,6 +6,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/Volume.h"
+#include "io/NanPolicy.h"
 
 class vtkImageData;
 
@@ -22,12 +23,14 @@ struct VoxelRescale {
 vtkSmartPointer<vtkImageData> toVtkImage(const Volume& volume);
 // Throws std::invalid_argument naming `source` if the image is not one scalar component of a
 // type that converts to int16 HU without loss (short, or char/uchar/ushort/int/uint/float/double
-// within range), or holds NaN/Inf when floating point: such voxels are refused, naming the voxel,
-// never silently replaced (a NaN has no HU, and any stand-in would be rendered as tissue).
-Volume fromVtkImage(vtkImageData* image, const std::string& source);
+// within range). NaN/Inf voxels of a floating-point image take the lowest finite value of the
+// image, with a warning on stderr that counts them (NanPolicy::Replace), or are refused naming
+// the first one (NanPolicy::Refuse); an image with no finite voxel is refused either way.
+Volume fromVtkImage(vtkImageData* image, const std::string& source,
+                    NanPolicy nan = NanPolicy::Replace);
 // One component of a multi-component image (e.g. one cardiac phase of a 4D NIfTI read with its
-// time axis as components), rescaled; same refusals as fromVtkImage.
+// time axis as components), rescaled; same rules as fromVtkImage.
 Volume fromVtkImageComponent(vtkImageData* image, int component, const std::string& source,
-                             const VoxelRescale& rescale = {});
+                             const VoxelRescale& rescale = {}, NanPolicy nan = NanPolicy::Replace);
 
 }  // namespace cardio

@@ -245,7 +245,7 @@ CineData loadCineData(const BenchmarkDataset& dataset, const std::string& preset
   CineData data;
   data.name = dataset.name;
   data.tf = TransferFunction::preset(preset);
-  data.series = std::make_shared<const PhaseSeries>(loadSeries(dataset.input));
+  data.series = std::make_shared<const PhaseSeries>(loadSeries(dataset.input, dataset.nan));
   if (data.series->empty())
     throw std::invalid_argument("bench 4d: " + dataset.input + " has no phases");
   for (std::size_t k = 0; k < data.series->size(); ++k)

@@ -100,7 +100,7 @@ std::vector<BenchmarkRecord> runRaycastSuite(
   std::vector<BenchmarkRecord> records;
   for (const auto& dataset : config.datasets) {
     progress("loading " + dataset.name + " (" + dataset.input + ")");
-    const PhaseSeries series = loadSeries(dataset.input);
+    const PhaseSeries series = loadSeries(dataset.input, dataset.nan);
     const Volume& volume = series.phase(0).volume;
     for (const auto& preset : config.presets) {
       const TransferFunction tf = TransferFunction::preset(preset);

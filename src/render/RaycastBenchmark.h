@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "core/BenchmarkRecord.h"
+#include "io/NanPolicy.h"
 
 namespace cardio {
 
 struct BenchmarkDataset {
   std::string name;   // e.g. "phantom", "head"
   std::string input;  // an INPUT for loadSeries: "phantom:...", a file or folder
+  NanPolicy nan = NanPolicy::Replace;
 };
 
 struct RaycastSuiteConfig {

@@ -80,8 +80,8 @@ std::string errorOf(const std::function<void()>& f) {
   return "(no std::invalid_argument thrown)";
 }
 
-std::string readError(const std::string& path) {
-  return errorOf([&] { VolumeFile::read(path); });
+std::string readError(const std::string& path, NanPolicy nan = NanPolicy::Replace) {
+  return errorOf([&] { VolumeFile::read(path, nan); });
 }
 
 void writeBytes(const std::string& path, const std::string& bytes) {
@@ -330,18 +330,19 @@ TEST(VolumeFileErrors, ImpossibleDimensions) {
   EXPECT_NE(message.find("impossible dimensions"), std::string::npos) << message;
 }
 
-TEST(VolumeFileErrors, NanInFloatVolumeIsRefusedNamingTheVoxel) {
+TEST(VolumeFileErrors, NanInFloatVolumeIsRefusedNamingTheVoxelWithNanRefuse) {
   TempDir dir;
   std::vector<float> voxels(3 * 4 * 2, 40.0f);
   voxels[(0 * 4 + 2) * 3 + 1] = std::numeric_limits<float>::quiet_NaN();  // voxel (1, 2, 0)
   writeBytes(dir.file("nan.mha"), metaHeader("3 4 2", "MET_FLOAT") + bytesOf(voxels));
-  const std::string message = readError(dir.file("nan.mha"));
+  const std::string message = readError(dir.file("nan.mha"), NanPolicy::Refuse);
   EXPECT_NE(message.find("nan.mha"), std::string::npos) << message;
   EXPECT_NE(message.find("voxel (1, 2, 0)"), std::string::npos) << message;
   EXPECT_NE(message.find("NaN"), std::string::npos) << message;
+  EXPECT_NE(message.find("--nan refuse"), std::string::npos) << message;
 }
 
-TEST(VolumeFileErrors, InfinityInFloatNrrdIsRefused) {
+TEST(VolumeFileErrors, InfinityInFloatNrrdIsRefusedWithNanRefuse) {
   TempDir dir;
   std::vector<float> voxels(8, 0.0f);
   voxels[7] = std::numeric_limits<float>::infinity();
@@ -349,7 +350,7 @@ TEST(VolumeFileErrors, InfinityInFloatNrrdIsRefused) {
              "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\n"
              "endian: little\nencoding: raw\n\n" +
                  bytesOf(voxels));
-  const std::string message = readError(dir.file("inf.nrrd"));
+  const std::string message = readError(dir.file("inf.nrrd"), NanPolicy::Refuse);
   EXPECT_NE(message.find("inf.nrrd"), std::string::npos) << message;
   EXPECT_NE(message.find("voxel (1, 1, 1)"), std::string::npos) << message;
 }
@@ -432,7 +433,7 @@ TEST(VolumeFileErrors, UnsupportedNiftiTypes) {
   EXPECT_NE(message.find("64-bit"), std::string::npos) << message;
 }
 
-TEST(VolumeFileErrors, NanInFloatNifti) {
+TEST(VolumeFileErrors, NanInFloatNiftiWithNanRefuse) {
   TempDir dir;
   NiftiHeader h;
   h.dim = {3, 2, 2, 1, 1, 1, 1, 1};
@@ -440,7 +441,7 @@ TEST(VolumeFileErrors, NanInFloatNifti) {
   h.bitpix = 32;
   std::vector<float> voxels{1, 2, std::numeric_limits<float>::quiet_NaN(), 4};
   writeBytes(dir.file("nan.nii"), h.bytes() + bytesOf(voxels));
-  const std::string message = readError(dir.file("nan.nii"));
+  const std::string message = readError(dir.file("nan.nii"), NanPolicy::Refuse);
   EXPECT_NE(message.find("nan.nii"), std::string::npos) << message;
   EXPECT_NE(message.find("voxel (0, 1, 0)"), std::string::npos) << message;
 }
