@@ -5,7 +5,7 @@ uniform mat4 ndcToWorld;    // inverse of the composite projection matrix (W/H, 
 uniform mat4 worldToIndex;  // world mm -> continuous voxel index
 uniform vec2 viewportOrigin;
 uniform vec2 viewportSize;
-uniform vec3 boxLow;   // index-space box: [0, n-1] narrowed by the cropping planes
+uniform vec3 boxLow;   // index-space box: [0, n-1] (a one-voxel axis [-0.5, 0.5]), cropped
 uniform vec3 boxHigh;
 uniform int clipPlaneCount;
 uniform vec4 clipPlanes[6];  // world (n, d): points with dot(n, x) + d >= 0 are kept

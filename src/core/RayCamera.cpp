@@ -8,6 +8,16 @@
 
 namespace cardio {
 
+IndexBox indexBox(const std::array<int, 3>& dimensions) {
+  IndexBox box;
+  for (int a = 0; a < 3; ++a) {
+    const bool slice = dimensions[a] == 1;
+    box.low[a] = slice ? -0.5 : 0.0;
+    box.high[a] = slice ? 0.5 : dimensions[a] - 1.0;
+  }
+  return box;
+}
+
 RayInterval intersectBox(const Vec3& origin, const Vec3& direction, const Vec3& lo,
                          const Vec3& hi) {
   double enter = -std::numeric_limits<double>::infinity();
@@ -78,8 +88,8 @@ RayInterval RayCamera::clipToVolume(const Ray& ray, const VolumeGeometry& g) {
       g.worldToVoxel({ray.origin[0] + ray.direction[0], ray.origin[1] + ray.direction[1],
                       ray.origin[2] + ray.direction[2]});
   const Vec3 d{tip[0] - o[0], tip[1] - o[1], tip[2] - o[2]};
-  const Vec3 hi{g.dimensions[0] - 1.0, g.dimensions[1] - 1.0, g.dimensions[2] - 1.0};
-  RayInterval r = intersectBox(o, d, {0.0, 0.0, 0.0}, hi);
+  const IndexBox box = indexBox(g.dimensions);
+  RayInterval r = intersectBox(o, d, box.low, box.high);
   if (r.exit <= r.enter) return {0.0, 0.0};
   r.enter = std::max(r.enter, 0.0);  // a camera inside the volume starts at the near plane
   if (r.exit <= r.enter) return {0.0, 0.0};

@@ -21,6 +21,14 @@ struct RayInterval {
   bool empty() const { return !(exit > enter); }
 };
 
+// The index-space box rays are clipped to (RENDERING.md, Geometry): the voxel centres, [0, n-1]
+// on each axis, except that an axis of one voxel spans [-0.5, 0.5], so a single slice renders
+// as a slab one spacing thick.
+struct IndexBox {
+  Vec3 low, high;
+};
+IndexBox indexBox(const std::array<int, 3>& dimensions);
+
 // Slab test against the axis-aligned box [lo, hi]; an empty interval when the ray misses
 // (t is unbounded on both sides: clip it yourself).
 RayInterval intersectBox(const Vec3& origin, const Vec3& direction, const Vec3& lo, const Vec3& hi);
@@ -40,8 +48,8 @@ class RayCamera {
   // Distance along pixel (px, py)'s ray from the near plane to window depth `depth` in [0, 1]
   // (the OpenGL depth buffer value, NDC z = 2 depth - 1).
   double depthDistance(int px, int py, double depth) const;
-  // The part of `ray` inside the volume's box (voxel centres, index space [0, n-1]) and in
-  // front of the near plane (t >= 0), per RENDERING.md.
+  // The part of `ray` inside the volume's indexBox and in front of the near plane (t >= 0), per
+  // RENDERING.md.
   static RayInterval clipToVolume(const Ray& ray, const VolumeGeometry& geometry);
 
  private:

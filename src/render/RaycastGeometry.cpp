@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/RayCamera.h"
+
 namespace cardio {
 
 namespace {
@@ -76,9 +78,10 @@ void RaycastGeometry::dataBounds(vtkImageData* image, double bounds[6]) {
 
 void RaycastGeometry::box(vtkVolumeMapper* mapper, vtkImageData* image, double low[3],
                           double high[3]) const {
+  const IndexBox whole = indexBox(dimensions_);
   for (int a = 0; a < 3; ++a) {
-    low[a] = 0.0;
-    high[a] = dimensions_[a] - 1.0;
+    low[a] = whole.low[a];
+    high[a] = whole.high[a];
   }
   if (!mapper->GetCropping()) return;
   const double* planes = mapper->GetCroppingRegionPlanes();

@@ -23,7 +23,8 @@ class RaycastGeometry {
   double smallestSpacing() const { return smallestSpacing_; }
   // Axis-aligned bounds of the box of voxel centres in data coordinates (without the prop).
   static void dataBounds(vtkImageData* image, double bounds[6]);
-  // The index box [0, n-1], narrowed to the central region of the mapper's cropping planes
+  // The index box (core/RayCamera.h indexBox: [0, n-1], a one-voxel axis [-0.5, 0.5]), narrowed
+  // to the central region of the mapper's cropping planes
   // (given in volume coordinates origin + spacing * index, as vtkVolumeMapper defines them).
   void box(vtkVolumeMapper* mapper, vtkImageData* image, double low[3], double high[3]) const;
 

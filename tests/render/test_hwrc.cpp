@@ -350,18 +350,24 @@ TEST(Hwrc, EmptyTransferFunctionGivesExactlyTheBackground) {
   }
 }
 
-TEST(Hwrc, OneVoxelThickVolumeIsAZeroThicknessBox) {
-  const Volume v = phantom({32, 32, 1});
-  HwrcScene scene(v, 64, 64);
-  setupCamera(scene.camera(), v.geometry(), ViewSpec{20.0, -70.0, 1.0, false});
-  const RgbaImage composite = scene.render();
-  const RgbaImage sw = scene.softrc(v, cardiacTf(), settingsFor());
-  EXPECT_TRUE(allFinite(composite));
-  EXPECT_LT(maxDiff255(composite, sw), 1e-3);
-  EXPECT_EQ(coverage(composite), 0.0);  // no segment has any length: nothing to composite
-  scene.mapper()->SetBlendModeToMaximumIntensity();
-  const RgbaImage mip = scene.render();
-  EXPECT_LT(maxDiff255(mip, scene.softrc(v, cardiacTf(), settingsFor(BlendMode::Mip))), 1e-3);
+// A single slice along each axis renders as a slab one spacing thick (RENDERING.md, Geometry),
+// seen obliquely through its face: not empty, and within the contract's 0.5/255 of SOFTRC.
+TEST(Hwrc, OneVoxelThickVolumeIsASlabOneSpacingThick) {
+  struct Case {
+    std::array<int, 3> dims;
+    Vec3 spacing;
+    ViewSpec view;
+  };
+  for (const Case& c : {Case{{32, 32, 1}, {1, 1, 4}, {20, -70, 1, false}},
+                        Case{{32, 1, 32}, {1, 4, 1}, {20, 10, 1, false}},
+                        Case{{1, 32, 32}, {4, 1, 1}, {110, 10, 1, false}}}) {
+    const Volume v = phantom(c.dims, c.spacing);
+    HwrcScene scene(v, 64, 64);
+    setupCamera(scene.camera(), v.geometry(), c.view);
+    expectAgreement(scene, v, cardiacTf(), BlendMode::Composite);
+    scene.mapper()->SetBlendModeToMaximumIntensity();
+    expectAgreement(scene, v, cardiacTf(), BlendMode::Mip);
+  }
 }
 
 TEST(Hwrc, MaximumIntensityProjectionMatchesSoftrc) {

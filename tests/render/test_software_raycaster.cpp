@@ -382,6 +382,36 @@ TEST(SoftwareRaycaster, OneVoxelThickVolumeIsFinite) {
   }
 }
 
+// A single slice is a slab one spacing thick (RENDERING.md, Geometry): a ray crossing both faces
+// of a constant slab meets spacing / |cos| of it, whatever the step, in parallel and perspective
+// views, computed here from the ray alone.
+TEST(SoftwareRaycaster, OneVoxelThickVolumeIsASlabOneSpacingThick) {
+  const VolumeGeometry g = geometry({20, 1, 16}, {1.0, 2.5, 1.0});
+  const Volume slab(g, 500);
+  const double alpha = 0.3;
+  const SoftwareRaycaster rc(slab, stepTf(alpha));
+  const double centreY = g.origin[1];
+  for (const ViewSpec& view : {ViewSpec{0, 0, 1, true}, ViewSpec{25, 15, 1.3, false}}) {
+    const RayCamera cam = rayCamera(makeCamera(g, view), 48, 48);
+    // Chord through y in [centre - 1.25, centre + 1.25] for rays crossing both faces well inside
+    // the x and z extent; -1 (skipped) for rays near or through the side faces.
+    auto chord = [&](const Ray& ray) {
+      if (std::abs(ray.direction[1]) < 1e-9) return -1.0;
+      for (double face : {centreY - 1.25, centreY + 1.25}) {
+        const double t = (face - ray.origin[1]) / ray.direction[1];
+        const double x = ray.origin[0] + t * ray.direction[0] - g.origin[0];
+        const double z = ray.origin[2] + t * ray.direction[2] - g.origin[2];
+        if (x < 0.5 || x > 18.5 || z < 0.5 || z > 14.5) return -1.0;
+      }
+      return 2.5 / std::abs(ray.direction[1]);
+    };
+    for (const RaycastSettings& s : {reference(), softrc(0.5), softrc(2.0)}) {
+      const int n = expectClosedForm(rc.render(cam, s), cam, tauOf(alpha), 1e-4, chord);
+      EXPECT_GT(n, 300);
+    }
+  }
+}
+
 TEST(SoftwareRaycaster, EarlyTerminationErrorIsBoundedByTheThreshold) {
   const VolumeGeometry g = geometry({40, 40, 40});
   const Volume sphere = sphereVolume(g, 16);
