@@ -87,12 +87,18 @@ std::vector<std::vector<double>> vectors(const std::string& text, const std::str
   return out;
 }
 
-// Sign of each axis of the NRRD "space" relative to LPS; throws for spaces without a 3D meaning.
+// Sign of each axis of the NRRD "space" relative to LPS. The right-handed spaces without an
+// anatomical meaning (none given, scanner-xyz, 3D-right-handed) are taken as LPS; 3D-left-handed
+// is refused: read as LPS it would show the patient mirrored. Throws for other spaces.
 std::array<double, 3> spaceSigns(const std::string& space, const std::string& path) {
   const std::string s = Text::lower(space);
   if (s.empty() || s == "left-posterior-superior" || s == "lps" || s == "scanner-xyz" ||
-      s == "3d-right-handed" || s == "3d-left-handed")
+      s == "3d-right-handed")
     return {1, 1, 1};
+  if (s == "3d-left-handed")
+    throw std::invalid_argument(path + ": NRRD space '" + space +
+                                "' is left-handed with no anatomical meaning: it cannot be "
+                                "mapped to patient LPS without mirroring");
   if (s == "right-anterior-superior" || s == "ras") return {-1, -1, 1};
   if (s == "left-anterior-superior" || s == "las") return {1, -1, 1};
   throw std::invalid_argument(path + ": unsupported NRRD space '" + space + "'");

@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "io/VolumeFile.h"
+#include "support/TempDir.h"
 
 namespace cardio {
 namespace {
@@ -149,6 +152,61 @@ TEST(NiftiOrientation, NibabelAffineInLps) {
   EXPECT_NEAR(world[2], 8 * 2, 1e-4);
   // File voxel 24 (i = 7, j = 1, k = 0) holds 12297.8 (big-endian float32 at byte 352 + 96).
   EXPECT_EQ(v.at(7, 1, 0), 12298);
+}
+
+void expectWorld(const VolumeGeometry& g, const Vec3& ijk, const Vec3& lps) {
+  const Vec3 p = g.voxelToWorld(ijk);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(p[a], lps[a], 1e-9)
+        << "voxel (" << ijk[0] << ", " << ijk[1] << ", " << ijk[2] << ") axis " << a;
+}
+
+// MetaImage's TransformMatrix as ITK reads it (MetaImageIO: the direction of axis i is the i-th
+// group of three numbers), Offset the LPS position of voxel (0, 0, 0).
+TEST(MetaImageOrientation, TransformMatrixGroupsAreAxisDirections) {
+  TempDir dir;
+  const std::string path = dir.file("turned.mha");
+  std::ofstream(path, std::ios::binary)
+      << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+         "TransformMatrix = 0 1 0 -1 0 0 0 0 1\nOffset = 10 20 30\nElementSpacing = 2 3 4\n"
+         "DimSize = 2 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n"
+      << std::string(16, '\0');
+  const VolumeGeometry g = VolumeFile::readVolume(path).geometry();
+  expectWorld(g, {1, 0, 0}, {10, 22, 30});  // i runs posterior
+  expectWorld(g, {0, 1, 0}, {7, 20, 30});   // j runs to the patient's right
+  expectWorld(g, {0, 0, 1}, {10, 20, 34});
+}
+
+// NRRD space directions in RAS are negated in x and y to give LPS, the origin too.
+TEST(NrrdOrientation, RasSpaceDirectionsBecomeLps) {
+  TempDir dir;
+  const std::string path = dir.file("ras.nrrd");
+  std::ofstream(path, std::ios::binary)
+      << "NRRD0004\ntype: short\ndimension: 3\nspace: right-anterior-superior\nsizes: 2 2 2\n"
+         "space directions: (-2,0,0) (0,0,3) (0,4,0)\nspace origin: (10,20,30)\n"
+         "endian: little\nencoding: raw\n\n"
+      << std::string(16, '\0');
+  const VolumeGeometry g = VolumeFile::readVolume(path).geometry();
+  expectWorld(g, {0, 0, 0}, {-10, -20, 30});
+  expectWorld(g, {1, 0, 0}, {-8, -20, 30});  // RAS -x (towards the left) is LPS +x
+  expectWorld(g, {0, 1, 0}, {-10, -20, 33});
+  expectWorld(g, {0, 0, 1}, {-10, -24, 30});  // RAS +y (anterior) is LPS -y
+}
+
+TEST(NrrdOrientation, LeftHandedSpaceIsRefused) {
+  TempDir dir;
+  const std::string path = dir.file("mirror.nrrd");
+  std::ofstream(path, std::ios::binary)
+      << "NRRD0004\ntype: short\ndimension: 3\nspace: 3D-left-handed\nsizes: 2 2 2\n"
+         "space directions: (1,0,0) (0,1,0) (0,0,1)\nendian: little\nencoding: raw\n\n"
+      << std::string(16, '\0');
+  try {
+    VolumeFile::read(path);
+    FAIL() << "a left-handed NRRD space was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mirror.nrrd"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("left-handed"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
