@@ -24,6 +24,8 @@ fetch_deb() {  # PACKAGE -> extracted tree in $work/PACKAGE
 
 check_sample() {  # PACKAGE FILE: FILE (inside the package) against its SHA-256 in $manifest
   local pkg=$1 file=$2 want got
+  command -v jq >/dev/null ||
+    { echo "fetch-sample-data: needs jq to read $manifest (apt-get install jq)" >&2; exit 1; }
   want=$(jq -r --arg p "$pkg" --arg f "$file" \
     '.samples[] | select(.package == $p and .file == $f) | .sha256' "$manifest")
   [ -n "$want" ] || { echo "fetch-sample-data: $manifest lists no $file of $pkg" >&2; exit 1; }
