@@ -186,6 +186,17 @@ TEST(TextureSlicer, RaysBetweenTwoPlanesStillSeeTheVolume) {
   EXPECT_LE(slicerError(v, smoothTf(), 2.0, ViewSpec{20.0, -60.0, 1.5, false}), 0.05);
 }
 
+TEST(TextureSlicer, OneVoxelThickVolumeIsASlabOneSpacingThick) {
+  // A single 3 mm slice: 3DTM shares HWRC's index box, so it slices the same slab
+  // (RENDERING.md, Geometry) that SOFTRC integrates.
+  VolumeGeometry g;
+  g.dimensions = {40, 40, 1};
+  g.spacing = {1.0, 1.0, 3.0};
+  g.origin = {-20.0, -20.0, 0.0};
+  Volume v(g, 300);
+  EXPECT_LE(slicerError(v, smoothTf(), 0.5, ViewSpec{20.0, -60.0, 1.5, false}), 0.05);
+}
+
 TEST(TextureSlicer, ParallelProjectionMatchesSoftrc) {
   EXPECT_LE(slicerError(smoothVolume(), smoothTf(), 0.25, ViewSpec{-50.0, 35.0, 1.8, true}), 0.02);
 }
