@@ -87,12 +87,18 @@ std::vector<std::vector<double>> vectors(const std::string& text, const std::str
   return out;
 }
 
-// Sign of each axis of the NRRD "space" relative to LPS; throws for spaces without a 3D meaning.
+// Sign of each axis of the NRRD "space" relative to LPS. The right-handed spaces without an
+// anatomical meaning (none given, scanner-xyz, 3D-right-handed) are taken as LPS; 3D-left-handed
+// is refused: read as LPS it would show the patient mirrored. Throws for other spaces.
 std::array<double, 3> spaceSigns(const std::string& space, const std::string& path) {
   const std::string s = Text::lower(space);
   if (s.empty() || s == "left-posterior-superior" || s == "lps" || s == "scanner-xyz" ||
-      s == "3d-right-handed" || s == "3d-left-handed")
+      s == "3d-right-handed")
     return {1, 1, 1};
+  if (s == "3d-left-handed")
+    throw std::invalid_argument(path + ": NRRD space '" + space +
+                                "' is left-handed with no anatomical meaning: it cannot be "
+                                "mapped to patient LPS without mirroring");
   if (s == "right-anterior-superior" || s == "ras") return {-1, -1, 1};
   if (s == "left-anterior-superior" || s == "las") return {1, -1, 1};
   throw std::invalid_argument(path + ": unsupported NRRD space '" + space + "'");
@@ -214,13 +220,13 @@ std::vector<char> readData(const HeaderFields& h, std::uint64_t needed, const st
 }
 
 Volume phaseVolume(char* voxels, const VolumeGeometry& g, const VoxelType& type,
-                   const std::string& source) {
+                   const std::string& source, NanPolicy nan) {
   auto image = vtkSmartPointer<vtkImageData>::New();
   VtkImageGeometry::apply(image, g);
   auto scalars = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type.vtkType));
   scalars->SetVoidArray(voxels, static_cast<vtkIdType>(g.voxelCount()), 1);
   image->GetPointData()->SetScalars(scalars);
-  return fromVtkImage(image, source);
+  return fromVtkImage(image, source, nan);
 }
 
 std::string vector3(const Vec3& v) {
@@ -261,7 +267,7 @@ std::string header(const VolumeGeometry& g, std::size_t phases, const CardiacTim
 
 }  // namespace
 
-VolumeStack NrrdFile::read(const std::string& path) {
+VolumeStack NrrdFile::read(const std::string& path, NanPolicy nan) {
   const HeaderFields h = readHeader(path);
   for (const char* field : {"type", "dimension", "sizes", "encoding"})
     if (!h.has(field)) throw std::invalid_argument(path + ": NRRD header lacks '" + field + "'");
@@ -285,7 +291,7 @@ VolumeStack NrrdFile::read(const std::string& path) {
   stack.timing = timing(h, phases, path);
   for (std::size_t k = 0; k < phases; ++k)
     stack.volumes.push_back(phaseVolume(data.data() + k * volumeBytes, g, type,
-                                        VolumeStack::phaseSource(path, k, phases)));
+                                        VolumeStack::phaseSource(path, k, phases), nan));
   return stack;
 }
 
