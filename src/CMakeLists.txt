@@ -6,7 +6,7 @@ target_link_libraries(cardio_core PUBLIC Threads::Threads nlohmann_json::nlohman
 
 file(GLOB ECG_SOURCES CONFIGURE_DEPENDS ecg/*.cpp)
 add_library(cardio_ecg STATIC ${ECG_SOURCES})
-target_link_libraries(cardio_ecg PUBLIC cardio_core PkgConfig::LIBUSB)
+target_link_libraries(cardio_ecg PUBLIC cardio_core PkgConfig::LIBUSB PkgConfig::SERIALPORT)
 
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(cardio_io STATIC ${IO_SOURCES})

@@ -1,0 +1,16 @@
+#include "io/OpenEcgSource.h"
+
+#include "ecg/EcgSourceFactory.h"
+#include "io/EcgFile.h"
+
+namespace cardio {
+
+std::unique_ptr<EcgSource> openEcgSource(const std::string& spec) {
+  return EcgSourceFactory::create(spec, [](const std::string& path, const std::string& lead) {
+    EcgReadOptions options;
+    options.lead = lead;
+    return readEcgFile(path, options);
+  });
+}
+
+}  // namespace cardio
