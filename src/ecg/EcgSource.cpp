@@ -103,7 +103,14 @@ void EcgSource::markArrival(double nowS) {
   if (before == EcgSourceState::Disconnected) ++reconnects_;
 }
 
-void EcgSource::deliver(const EcgReading& reading, double nowS) {
+void EcgSource::keepOrder(EcgReading& reading) {
+  if (reading.kind != EcgReading::Kind::Sample) return;
+  reading.timeS = std::max(reading.timeS, lastSampleS_);
+  lastSampleS_ = reading.timeS;
+}
+
+void EcgSource::deliver(EcgReading reading, double nowS) {
+  keepOrder(reading);
   if (!queue_.push(reading)) {
     ++overflowed_;
   } else {
@@ -112,7 +119,8 @@ void EcgSource::deliver(const EcgReading& reading, double nowS) {
   markArrival(nowS);
 }
 
-bool EcgSource::deliverWaiting(const EcgReading& reading, double nowS) {
+bool EcgSource::deliverWaiting(EcgReading reading, double nowS) {
+  keepOrder(reading);
   while (!queue_.push(reading)) {
     if (stopRequested()) return false;
     std::this_thread::sleep_for(std::chrono::microseconds(200));

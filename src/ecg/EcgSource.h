@@ -83,11 +83,13 @@ class EcgSource {
   // Sets the state and records `message` (prefixed with the name) as lastError().
   void report(EcgSourceState state, const std::string& message);
   // Queues a reading stamped on the source's clock at `nowS`; a full queue drops it and counts
-  // an overflow. Marks the source running again (counting a reconnect after a disconnect).
-  void deliver(const EcgReading& reading, double nowS);
+  // an overflow. Sample stamps never decrease: one earlier than the last is raised to it (a
+  // back-dated burst overlapping the one before). Marks the source running again (counting a
+  // reconnect after a disconnect).
+  void deliver(EcgReading reading, double nowS);
   // As deliver(), but waits for room instead of dropping (sources running faster than real
   // time); false when stopped while waiting.
-  bool deliverWaiting(const EcgReading& reading, double nowS);
+  bool deliverWaiting(EcgReading reading, double nowS);
   // Marks the source stalled when it is running (or has just opened its device, see opened())
   // and nothing was delivered for stallAfterS() before `nowS`.
   void checkStall(double nowS);
@@ -99,6 +101,7 @@ class EcgSource {
 
  private:
   void markArrival(double nowS);
+  void keepOrder(EcgReading& reading);
 
   const std::string name_;
   SampleQueue<EcgReading> queue_;
@@ -111,6 +114,7 @@ class EcgSource {
   std::atomic<EcgSourceState> state_{EcgSourceState::Idle};
   std::atomic<double> sampleRateHz_{0};
   std::atomic<double> lastArrivalS_{0};
+  double lastSampleS_ = -1e300;  // acquisition thread only
   std::atomic<double> delayS_{0};
   std::atomic<std::uint64_t> delayCount_{0};
   std::atomic<std::uint64_t> samples_{0}, triggers_{0}, overflowed_{0}, lost_{0}, badBytes_{0},

@@ -71,7 +71,7 @@ std::unique_ptr<EcgSource> EcgSourceFactory::synthetic(const std::string& spec,
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(what(spec) + ": " + e.what());
   }
-  if (model.find("duration=") == std::string::npos) options.duration = kSyntheticDurationS;
+  if (splitKeys(model, {"duration"}).first.empty()) options.duration = kSyntheticDurationS;
   playback.seed = options.seed;
   return std::make_unique<PlaybackEcgSource>(spec, SyntheticEcg(options).generate(),
                                              std::move(playback));

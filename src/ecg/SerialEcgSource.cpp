@@ -34,6 +34,7 @@ void SerialEcgSource::acquire() {
     stream();
     if (options_.format == SerialFormat::OpenBci && port_.isOpen()) port_.write("s");
     port_.close();
+    pause(kRetryS);  // a device that just vanished is not back yet
   }
 }
 
