@@ -39,11 +39,11 @@ SerialTriggerSource::SerialTriggerSource(std::string name, SerialOptions options
 SerialTriggerSource::~SerialTriggerSource() { stop(); }
 
 void SerialTriggerSource::interrupt() {
-  if (threadKnown_) pthread_kill(thread_, SIGRTMIN);
+  if (threadKnown_) pthread_kill(acquisitionThread_, SIGRTMIN);
 }
 
 void SerialTriggerSource::acquire() {
-  thread_ = pthread_self();
+  acquisitionThread_ = pthread_self();
   threadKnown_ = true;
   while (!stopRequested()) {
     try {

@@ -38,7 +38,7 @@ class SerialTriggerSource : public EcgSource {
   SerialPort port_;
   int mask_;
   std::atomic<bool> threadKnown_{false};
-  pthread_t thread_{};
+  pthread_t acquisitionThread_{};
 };
 
 }  // namespace cardio

@@ -1,0 +1,82 @@
+// `cardio4d ecg-sources` as a user runs it: the serial ports and USB devices it lists are the
+// ones libserialport and libusb report, each with a spec the sources accept.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "ecg/SerialPort.h"
+#include "ecg/UsbEcgSource.h"
+#include "support/TempDir.h"
+
+namespace cardio {
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+CliRun run(const std::string& arguments, const TempDir& dir) {
+  const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
+  const int raw = std::system(
+      ("'" + std::string(CARDIO4D_BINARY) + "' " + arguments + " > '" + out + "' 2> '" + err + "'")
+          .c_str());
+  const auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+TEST(CliEcgSources, ListsWhatLibserialportAndLibusbSee) {
+  TempDir dir;
+  const CliRun listed = run("ecg-sources --json", dir);
+  ASSERT_EQ(listed.status, 0) << listed.err;
+  std::set<std::string> serial, usb;
+  bool usbError = false;
+  std::istringstream lines(listed.out);
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("kind") == "serial") {
+      serial.insert(j.at("path").get<std::string>());
+      EXPECT_EQ(j.at("spec"), "serial:" + j.at("path").get<std::string>());
+    } else {
+      ASSERT_EQ(j.at("kind"), "usb") << line;
+      if (j.contains("error"))
+        usbError = true;
+      else
+        usb.insert(j.at("spec").get<std::string>());
+    }
+  }
+  std::set<std::string> expectedSerial;
+  for (const auto& p : SerialPort::list()) expectedSerial.insert(p.path);
+  EXPECT_EQ(serial, expectedSerial);
+  try {
+    std::set<std::string> expectedUsb;
+    for (const auto& d : UsbEcgSource::enumerate()) {
+      char id[16];
+      std::snprintf(id, sizeof id, "usb:%04x:%04x", d.vendorId, d.productId);
+      expectedUsb.insert(id);
+    }
+    EXPECT_FALSE(usbError);
+    EXPECT_EQ(usb, expectedUsb);
+  } catch (const std::runtime_error&) {
+    EXPECT_TRUE(usbError);
+  }
+
+  const CliRun bad = run("ecg-sources /dev/ttyUSB0", dir);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no INPUT expected"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace cardio
