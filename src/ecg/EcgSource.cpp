@@ -87,7 +87,15 @@ void EcgSource::pause(double seconds) {
                       [this] { return stopRequested_.load(); });
 }
 
-void EcgSource::setState(EcgSourceState state) { state_.store(state); }
+void EcgSource::setState(EcgSourceState state) {
+  if (state == EcgSourceState::Disconnected) disconnectedSinceRunning_ = true;
+  state_.store(state);
+}
+
+void EcgSource::opened(double nowS) {
+  lastArrivalS_.store(nowS);
+  if (state() == EcgSourceState::Disconnected) setState(EcgSourceState::Stalled);
+}
 
 void EcgSource::report(EcgSourceState state, const std::string& message) {
   {
@@ -99,8 +107,11 @@ void EcgSource::report(EcgSourceState state, const std::string& message) {
 
 void EcgSource::markArrival(double nowS) {
   lastArrivalS_.store(nowS);
-  const EcgSourceState before = state_.exchange(EcgSourceState::Running);
-  if (before == EcgSourceState::Disconnected) ++reconnects_;
+  state_.store(EcgSourceState::Running);
+  if (disconnectedSinceRunning_) {
+    ++reconnects_;
+    disconnectedSinceRunning_ = false;
+  }
 }
 
 void EcgSource::keepOrder(EcgReading& reading) {

@@ -33,7 +33,7 @@ struct EcgSourceStats {
   std::uint64_t overflowed = 0;  // readings dropped because the consumer fell behind
   std::uint64_t lost = 0;        // samples the device numbered but that never arrived
   std::uint64_t badBytes = 0;    // bytes or packets discarded as garbage or corrupt
-  std::uint64_t reconnects = 0;  // times the source came back after a disconnect
+  std::uint64_t reconnects = 0;  // times readings resumed after a disconnect
 };
 
 class EcgSource {
@@ -93,8 +93,9 @@ class EcgSource {
   // Marks the source stalled when it is running (or has just opened its device, see opened())
   // and nothing was delivered for stallAfterS() before `nowS`.
   void checkStall(double nowS);
-  // The device is open at `nowS`: stall detection counts from here.
-  void opened(double nowS) { lastArrivalS_.store(nowS); }
+  // The device is open at `nowS`: stall detection counts from here, and a source that was
+  // disconnected is stalled (back, but silent) until readings arrive.
+  void opened(double nowS);
   void noteDelay(double seconds);
   void countLost(std::uint64_t n) { lost_ += n; }
   void countBadBytes(std::uint64_t n) { badBytes_ += n; }
@@ -114,7 +115,8 @@ class EcgSource {
   std::atomic<EcgSourceState> state_{EcgSourceState::Idle};
   std::atomic<double> sampleRateHz_{0};
   std::atomic<double> lastArrivalS_{0};
-  double lastSampleS_ = -1e300;  // acquisition thread only
+  double lastSampleS_ = -1e300;            // acquisition thread only
+  bool disconnectedSinceRunning_ = false;  // acquisition thread only
   std::atomic<double> delayS_{0};
   std::atomic<std::uint64_t> delayCount_{0};
   std::atomic<std::uint64_t> samples_{0}, triggers_{0}, overflowed_{0}, lost_{0}, badBytes_{0},

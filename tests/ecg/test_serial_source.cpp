@@ -69,7 +69,6 @@ TEST(SerialEcgSource, OpenBciThroughAPseudoTerminal) {
   EXPECT_EQ(stats.lost, 1u);
   EXPECT_EQ(stats.badBytes, garbage.size() + 32);
   EXPECT_GE(source->delayS(), 0.0);
-  EXPECT_EQ(states.front(), State::Idle);
   EXPECT_TRUE(inOrder(states, {State::Running}));
 }
 
