@@ -73,8 +73,9 @@ TEST(SerialEcgSource, OpenBciThroughAPseudoTerminal) {
 }
 
 // An AD8232-style board printing ADC values: the leads are off for the first 0.2 s ('!'), then
-// values at 250 Hz with a garbage line. The source states the lead-off, converts counts to mV and
-// measures the rate from the arrivals (no time stamps in the format).
+// values at 250 Hz with a garbage line and a lost newline (two values run together, both lost). The
+// source states the lead-off, converts counts to mV and measures the rate from the arrivals (no
+// time stamps in the format).
 TEST(SerialEcgSource, TextLinesThroughAPseudoTerminal) {
   PseudoTerminal pty;
   const std::string spec = "serial:" + pty.slavePath() + ",format=text,scale=0.01,offset=2048";
@@ -89,23 +90,24 @@ TEST(SerialEcgSource, TextLinesThroughAPseudoTerminal) {
       if (k < 50) {
         pty.write("!\r\n");
       } else {
-        pty.write(std::to_string(value(k)) + "\r\n");
+        pty.write(std::to_string(value(k)) + (k == 300 ? "" : "\r\n"));
         if (k == 200) pty.write("#garbage\n");
       }
     });
   });
   std::vector<EcgReading> out;
   std::vector<State> states;
-  const bool all = watchSource(*source, out, states, [&] { return out.size() >= 325; });
+  const bool all = watchSource(*source, out, states, [&] { return out.size() >= 323; });
   board.join();
   source->stop();
   ASSERT_TRUE(all) << out.size() << " samples; " << source->lastError();
-  ASSERT_EQ(out.size(), 325u);
-  for (int i = 0; i < 325; ++i)
-    EXPECT_NEAR(out[i].millivolts, (value(i + 50) - 2048) * 0.01, 1e-12);
+  ASSERT_EQ(out.size(), 323u);
+  for (int i = 0; i < 323; ++i)
+    EXPECT_NEAR(out[i].millivolts, (value(i < 250 ? i + 50 : i + 52) - 2048) * 0.01, 1e-12);
   EXPECT_TRUE(inOrder(states, {State::Disconnected, State::Running}));
   EXPECT_NE(source->lastError().find("leads off"), std::string::npos) << source->lastError();
-  EXPECT_EQ(source->stats().badBytes, 9u);
+  // "#garbage\n" and the 8 digits, '\r' and '\n' of the merged line (values have 4 digits).
+  EXPECT_EQ(source->stats().badBytes, 9u + 10u);
   // 1.3 s of arrivals: the estimate is within a few scheduling delays of the true 250 Hz.
   EXPECT_NEAR(source->sampleRateHz(), 250, 250 * 0.05);
 }
