@@ -85,9 +85,11 @@ std::unique_ptr<EcgSource> EcgSourceFactory::file(const std::string& spec, const
   if (!loadFile)
     throw std::invalid_argument(what(spec) +
                                 ": file sources need a reader (use io's openEcgSource)");
-  const KeyValueList kv(rest, with({"speed", "lead"}, EcgFaultPlan::keys()), what(spec));
+  const KeyValueList kv(rest, with({"speed", "lead", "rate"}, EcgFaultPlan::keys()), what(spec));
   PlaybackOptions playback = playbackOptions(kv, spec);
-  return std::make_unique<PlaybackEcgSource>(spec, loadFile(path, kv.text("lead", "")),
+  const double rate = kv.number("rate", 0);
+  if (rate < 0) throw std::invalid_argument(what(spec) + ": rate must be positive");
+  return std::make_unique<PlaybackEcgSource>(spec, loadFile(path, kv.text("lead", ""), rate),
                                              std::move(playback));
 }
 

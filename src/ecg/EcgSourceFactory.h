@@ -2,7 +2,8 @@
 // Builds a live ECG source from its spec string (DESIGN.md, command line):
 //   synthetic:hr=72,pvc=0.1,seed=3,...[,speed=1|max][,faults]  ECGSYN (SyntheticEcgOptions keys;
 //                                                    duration defaults to 300 s for a source)
-//   file:PATH[,lead=NAME][,speed=1|max][,faults]     a WFDB .hea or CSV record played back
+//   file:PATH[,lead=NAME][,rate=HZ][,speed=1|max][,faults]   a WFDB .hea or CSV record
+//                                                    (rate: for a CSV without a time column)
 //   serial:DEVICE[,baud=N][,format=openbci|text|trigger][,...]   see SerialEcgSource
 //   usb:VID:PID[,timeout=MS]                         see UsbEcgSource
 // Faults (synthetic and file): dropout=T:D, burst=T:D, disconnect=T:D (EcgFaultPlan).
@@ -16,9 +17,11 @@
 
 namespace cardio {
 
-// Reads the record at `path` (lead: a signal name, empty for the first). ecg cannot read files
-// itself (io depends on ecg), so io's openEcgSource() passes its reader in.
-using EcgFileLoader = std::function<EcgSignal(const std::string& path, const std::string& lead)>;
+// Reads the record at `path` (lead: a signal name, empty for the first; rateHz: the sample
+// rate of a CSV without a time column, 0 otherwise). ecg cannot read files itself (io depends
+// on ecg), so io's openEcgSource() passes its reader in.
+using EcgFileLoader =
+    std::function<EcgSignal(const std::string& path, const std::string& lead, double rateHz)>;
 
 class EcgSourceFactory {
  public:

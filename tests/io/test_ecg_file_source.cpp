@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -65,6 +66,23 @@ TEST(EcgFileSource, CsvInRealTimeWithADisconnect) {
   EXPECT_TRUE(
       inOrder(states, {State::Running, State::Disconnected, State::Running, State::Finished}));
   EXPECT_EQ(source->stats().reconnects, 1u);
+}
+
+TEST(EcgFileSource, ACsvWithoutTimesTakesItsRateFromTheSpec) {
+  TempDir dir("filesource");
+  const std::string csv = dir.file("values.csv");
+  {
+    std::ofstream out(csv);
+    for (int i = 0; i < 40; ++i) out << i * 0.01 << "\n";
+  }
+  auto source = openEcgSource("file:" + csv + ",rate=200,speed=max");
+  EXPECT_EQ(source->sampleRateHz(), 200);
+  std::vector<State> states;
+  const std::vector<EcgReading> out = playToEnd(*source, states);
+  ASSERT_EQ(out.size(), 40u);
+  EXPECT_NEAR(out[39].timeS - out[0].timeS, 39 / 200.0, 1e-9);
+  EXPECT_DOUBLE_EQ(out[39].millivolts, 0.39);
+  EXPECT_THROW(openEcgSource("file:" + csv + ",speed=max"), std::invalid_argument);
 }
 
 TEST(EcgFileSource, AMissingFileNamesTheFile) {
