@@ -1,5 +1,10 @@
-// `cardio4d ecg-sources [--json]`: the serial ports and USB devices an ECG source could open.
+// `cardio4d ecg-sources [--json] [--probe SPEC [--seconds S]]`: the serial ports and USB devices
+// an ECG source could open, or what one source delivers in a few seconds.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <thread>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -8,17 +13,21 @@
 #include "Command.h"
 #include "ecg/SerialPort.h"
 #include "ecg/UsbEcgSource.h"
+#include "io/OpenEcgSource.h"
 
 namespace cardio {
 namespace {
 
 const char* const kUsage =
-    "usage: cardio4d ecg-sources [--json]\n\n"
+    "usage: cardio4d ecg-sources [--json] [--probe SPEC [--seconds S]]\n\n"
     "Lists the serial ports libserialport finds (with the USB-serial latency timer where the\n"
     "kernel exposes it) and the USB devices libusb sees (vendor-class ones can speak\n"
     "docs/ECG-USB.md), each as the --ecg spec that opens it.\n"
-    "  --json  one JSON object per line: {\"kind\": \"serial\"|\"usb\", \"spec\", ...}, or\n"
-    "          {\"kind\": \"usb\", \"error\"} when libusb cannot enumerate\n";
+    "  --json         one JSON object per line: {\"kind\": \"serial\"|\"usb\", \"spec\", ...},\n"
+    "                 or {\"kind\": \"usb\", \"error\"} when libusb cannot enumerate\n"
+    "  --probe SPEC   instead, run the source SPEC (docs/ECG-SOURCES.md) for --seconds (default\n"
+    "                 2, at most 60; less if it finishes) and print its state, rate, counts,\n"
+    "                 delay, signal range and last error\n";
 
 std::string hexId(std::uint16_t vendor, std::uint16_t product) {
   char id[10];
@@ -26,14 +35,64 @@ std::string hexId(std::uint16_t vendor, std::uint16_t product) {
   return id;
 }
 
+nlohmann::json probe(const std::string& spec, double seconds) {
+  std::unique_ptr<EcgSource> source = openEcgSource(spec);
+  source->start();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  double lo = INFINITY, hi = -INFINITY;
+  while (std::chrono::steady_clock::now() < until && source->state() != EcgSourceState::Finished &&
+         source->state() != EcgSourceState::Failed) {
+    EcgReading r;
+    while (source->queue().pop(r)) {
+      if (r.kind != EcgReading::Kind::Sample) continue;
+      lo = std::min(lo, r.millivolts);
+      hi = std::max(hi, r.millivolts);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  source->stop();
+  const EcgSourceStats stats = source->stats();
+  const auto numberOrNull = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  return {{"spec", spec},
+          {"state", toString(source->state())},
+          {"rate_hz", source->sampleRateHz()},
+          {"samples", stats.samples},
+          {"triggers", stats.triggers},
+          {"lost", stats.lost},
+          {"bad_bytes", stats.badBytes},
+          {"overflowed", stats.overflowed},
+          {"reconnects", stats.reconnects},
+          {"delay_ms", numberOrNull(source->delayS() * 1000)},
+          {"min_mv", numberOrNull(lo)},
+          {"max_mv", numberOrNull(hi)},
+          {"error", source->lastError()}};
+}
+
+void printProbe(const nlohmann::json& j, bool json) {
+  if (json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  for (const auto& [key, value] : j.items()) std::cout << key << "  " << value << "\n";
+}
+
 int runEcgSources(const std::vector<std::string>& argv) {
-  const ArgParser args(argv, {}, {"json"});
+  const ArgParser args(argv, {"probe", "seconds"}, {"json"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
   }
   if (!args.positionals().empty()) throw UsageError(std::string("no INPUT expected\n") + kUsage);
   const bool json = args.has("json");
+  if (const auto spec = args.value("probe")) {
+    const double seconds = args.number("seconds", 2);
+    if (!(seconds > 0 && seconds <= 60))
+      throw UsageError("--seconds must be above 0 and at most 60");
+    printProbe(probe(*spec, seconds), json);
+    return 0;
+  }
   for (const SerialPort::Info& port : SerialPort::list()) {
     const int latency = SerialPort::latencyTimerMs(port.path);
     if (json) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "ecg/SerialPort.h"
+#include "ecg/SyntheticEcg.h"
 #include "ecg/UsbEcgSource.h"
 #include "support/TempDir.h"
 
@@ -76,6 +78,37 @@ TEST(CliEcgSources, ListsWhatLibserialportAndLibusbSee) {
   const CliRun bad = run("ecg-sources /dev/ttyUSB0", dir);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("no INPUT expected"), std::string::npos) << bad.err;
+}
+
+// A probe plays the source and reports what came: here every sample of a 0.4 s synthetic signal,
+// its range matching the generator's.
+TEST(CliEcgSources, ProbeReportsWhatASourceDelivered) {
+  TempDir dir;
+  const std::string model = "hr=75,duration=0.4,seed=6";
+  const CliRun probed = run("ecg-sources --probe synthetic:" + model + " --json", dir);
+  ASSERT_EQ(probed.status, 0) << probed.err;
+  const nlohmann::json j = nlohmann::json::parse(probed.out);
+  EXPECT_EQ(j.at("state"), "finished");
+  EXPECT_EQ(j.at("samples"), 200);
+  EXPECT_EQ(j.at("rate_hz"), 500.0);
+  const EcgSignal truth = SyntheticEcg(SyntheticEcgOptions::parse(model)).generate();
+  const auto [lo, hi] = std::minmax_element(truth.millivolts.begin(), truth.millivolts.end());
+  EXPECT_DOUBLE_EQ(j.at("min_mv").get<double>(), *lo);
+  EXPECT_DOUBLE_EQ(j.at("max_mv").get<double>(), *hi);
+  EXPECT_GE(j.at("delay_ms").get<double>(), 0.0);
+
+  const CliRun missing =
+      run("ecg-sources --probe serial:/dev/ttyCardioNone,format=text --seconds 0.3 --json", dir);
+  ASSERT_EQ(missing.status, 0) << missing.err;
+  const nlohmann::json m = nlohmann::json::parse(missing.out);
+  EXPECT_EQ(m.at("state"), "disconnected");
+  EXPECT_NE(m.at("error").get<std::string>().find("cannot open /dev/ttyCardioNone"),
+            std::string::npos)
+      << missing.out;
+
+  const CliRun bad = run("ecg-sources --probe synthetic:hr=900", dir);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("'synthetic:hr=900'"), std::string::npos) << bad.err;
 }
 
 }  // namespace
