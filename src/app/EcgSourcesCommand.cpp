@@ -40,17 +40,21 @@ nlohmann::json probe(const std::string& spec, double seconds) {
   source->start();
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   double lo = INFINITY, hi = -INFINITY;
-  while (std::chrono::steady_clock::now() < until && source->state() != EcgSourceState::Finished &&
-         source->state() != EcgSourceState::Failed) {
+  const auto drain = [&] {
     EcgReading r;
     while (source->queue().pop(r)) {
       if (r.kind != EcgReading::Kind::Sample) continue;
       lo = std::min(lo, r.millivolts);
       hi = std::max(hi, r.millivolts);
     }
+  };
+  while (std::chrono::steady_clock::now() < until && source->state() != EcgSourceState::Finished &&
+         source->state() != EcgSourceState::Failed) {
+    drain();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   source->stop();
+  drain();
   const EcgSourceStats stats = source->stats();
   const auto numberOrNull = [](double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();

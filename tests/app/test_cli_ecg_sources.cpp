@@ -96,6 +96,13 @@ TEST(CliEcgSources, ProbeReportsWhatASourceDelivered) {
   EXPECT_DOUBLE_EQ(j.at("min_mv").get<double>(), *lo);
   EXPECT_DOUBLE_EQ(j.at("max_mv").get<double>(), *hi);
   EXPECT_GE(j.at("delay_ms").get<double>(), 0.0);
+  // As fast as possible the source finishes at once; what it queued is still counted.
+  const CliRun fast = run("ecg-sources --probe synthetic:" + model + ",speed=max --json", dir);
+  ASSERT_EQ(fast.status, 0) << fast.err;
+  const nlohmann::json f = nlohmann::json::parse(fast.out);
+  EXPECT_EQ(f.at("samples"), 200);
+  EXPECT_DOUBLE_EQ(f.at("max_mv").get<double>(), *hi);
+  EXPECT_TRUE(f.at("delay_ms").is_null());
 
   const CliRun missing =
       run("ecg-sources --probe serial:/dev/ttyCardioNone,format=text --seconds 0.3 --json", dir);
