@@ -152,6 +152,41 @@ TEST(SerialEcgSource, RecoversWhenTheDeviceComesBack) {
       inOrder(states, {State::Running, State::Disconnected, State::Running, State::Stalled}));
 }
 
+// A Cyton that comes back is started again with 'b', and its sample numbers, restarted by the
+// board, are not taken for lost samples.
+TEST(SerialEcgSource, OpenBciIsRestartedAfterAReconnect) {
+  TempDir dir("serial");
+  const std::string path = dir.file("ttyCyton");
+  auto first = std::make_unique<PseudoTerminal>();
+  std::filesystem::create_symlink(first->slavePath(), path);
+  auto source = EcgSourceFactory::create("serial:" + path);
+  source->start();
+  ASSERT_EQ(first->readByte(5000), 'b');
+  std::vector<EcgReading> out;
+  std::vector<State> states;
+  writeAtRate(250, 20, [&](int k) { first->write(openBciPacket(k, {k, 0, 0, 0, 0, 0, 0, 0})); });
+  ASSERT_TRUE(watchSource(*source, out, states, [&] { return out.size() >= 20; }));
+  first->closeMaster();
+  std::filesystem::remove(path);
+  ASSERT_TRUE(
+      watchSource(*source, out, states, [&] { return source->state() == State::Disconnected; }));
+
+  PseudoTerminal second;
+  std::filesystem::create_symlink(second.slavePath(), path);
+  ASSERT_EQ(second.readByte(5000), 'b') << "not restarted after the reconnect";
+  writeAtRate(250, 20, [&](int k) {
+    second.write(openBciPacket(200 + k, {-k, 0, 0, 0, 0, 0, 0, 0}));
+  });
+  ASSERT_TRUE(watchSource(*source, out, states, [&] { return out.size() >= 40; }));
+  source->stop();
+  EXPECT_EQ(second.readByte(1000), 's');
+  ASSERT_EQ(out.size(), 40u);
+  EXPECT_DOUBLE_EQ(out[19].millivolts, OpenBciDecoder::countsToMillivolts(19, 24));
+  EXPECT_DOUBLE_EQ(out[39].millivolts, OpenBciDecoder::countsToMillivolts(-19, 24));
+  EXPECT_EQ(source->stats().lost, 0u);
+  EXPECT_EQ(source->stats().reconnects, 1u);
+}
+
 TEST(SerialEcgSource, AMissingDeviceIsDisconnectedWithTheReason) {
   auto source = EcgSourceFactory::create("serial:/dev/ttyCardioNoSuchPort,format=text");
   source->start();
