@@ -20,6 +20,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include "core/ExactRaycaster.h"
 #include "io/VtkImageConversion.h"
 #include "render/FloatTarget.h"
 #include "render/VtkVolumeProperty.h"
@@ -71,6 +72,24 @@ RenderResult renderSoftrc(const Volume& volume, const TransferFunction& tf,
 RenderResult renderReference(const Volume& volume, const TransferFunction& tf,
                              const RenderRequest& request) {
   return renderSoftware(volume, tf, request, RaycastSettings::reference());
+}
+
+// The independent ground truth (core/ExactRaycaster): no step, no jitter, no early termination.
+RenderResult renderExact(const Volume& volume, const TransferFunction& tf,
+                         const RenderRequest& request) {
+  const ExactRaycaster raycaster(volume, tf);
+  const auto camera = makeCamera(volume.geometry(), request.view);
+  const RayCamera rays = rayCamera(camera, request.width, request.height);
+  ExactSettings settings;
+  settings.blend = request.blend == BlendMode::Mip     ? ExactBlend::Mip
+                   : request.blend == BlendMode::MinIp ? ExactBlend::MinIp
+                                                       : ExactBlend::Composite;
+  settings.background = request.background;
+  RenderResult result;
+  result.step = 0.0;  // continuous: no sampling step
+  result.milliseconds =
+      medianMilliseconds(request.repeats, [&] { result.image = raycaster.render(rays, settings); });
+  return result;
 }
 
 RgbaImage readWindow(vtkRenderWindow* window, int w, int h) {
@@ -207,6 +226,7 @@ const std::map<std::string, MapperFunction>& mapperTable() {
       {"hwrc", renderHwrc},
       {"softrc", renderSoftrc},
       {"reference", renderReference},
+      {"exact", renderExact},
       {"vtk-gpu", renderVtkGpu},
       {"vtk-cpu", renderVtkCpu},
       {"3dtm",

@@ -42,7 +42,7 @@ struct RenderResult {
 using MapperFunction =
     std::function<RenderResult(const Volume&, const TransferFunction&, const RenderRequest&)>;
 
-// Mapper name -> renderer: "softrc", "reference", "vtk-gpu", "vtk-cpu".
+// Mapper name -> renderer: "hwrc", "softrc", "reference", "exact", "vtk-gpu", "vtk-cpu", "3dtm".
 const std::map<std::string, MapperFunction>& mapperTable();
 std::vector<std::string> mapperNames();
 

@@ -55,7 +55,7 @@ std::vector<std::string> benchmarkedMappers(const RaycastSuiteConfig& config) {
   if (!config.mappers.empty()) return config.mappers;
   std::vector<std::string> names;
   for (const auto& name : mapperNames())
-    if (name != "reference") names.push_back(name);
+    if (name != "reference" && name != "exact") names.push_back(name);
   return names;
 }
 
