@@ -18,6 +18,8 @@ const char* kUsage =
     "                [--step S] [--size WxH] [--view azimuth,elevation,zoom[,parallel]]\n"
     "                [--tf PRESET] [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
     "                [--repeats N] [--json]\n"
+    "  --mapper M  hwrc, softrc (default), reference, exact, vtk-gpu, vtk-cpu or 3dtm;\n"
+    "              exact ignores --step, --ert and --no-jitter (it has no step)\n"
     "  --phase K   phase K of the series (default 0)\n"
     "  --time T    cardiac time T, a fraction of R-R in [0, 1): hwrc blends the two phases\n"
     "              bracketing it (temporal interpolation); the other mappers render the\n"

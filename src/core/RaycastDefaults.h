@@ -7,5 +7,9 @@ namespace cardio {
 
 constexpr double kDefaultStepVoxels = 0.25;
 constexpr double kDefaultEarlyTermination = 0.998;
+// Bins of the pre-integration table over -1024..3071 HU (4 HU each), for HWRC and SOFTRC alike.
+// Measured against the exact integrator (ExactRaycaster, docs/RENDERING.md): at 512 bins the
+// reference was 0.18/255 RMSE from it on the default phantom (cardiac), at 1024 0.04/255.
+constexpr int kPreIntegrationSize = 1024;
 
 }  // namespace cardio

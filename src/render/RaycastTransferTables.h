@@ -1,5 +1,5 @@
 #pragma once
-// HWRC's transfer-function textures: the 512 x 512 pre-integrated (front, back) table of
+// HWRC's transfer-function textures: the 1024 x 1024 pre-integrated (front, back) table of
 // cardio::PreIntegrationTable as RGBA32F (rgb mean colour, a mean extinction tau in 1/mm) and a
 // 4096-texel classification row (rgb colour, opacity per unit length) for MIP / MinIP. Both
 // span -1024..3071 HU and are rebuilt only when the transfer function changes.
@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/RaycastDefaults.h"
 #include "core/TransferFunction.h"
 
 class vtkOpenGLRenderWindow;
@@ -19,7 +20,7 @@ namespace cardio {
 
 class RaycastTransferTables {
  public:
-  static constexpr int kPreIntegrationSize = 512;
+  static constexpr int kPreIntegrationSize = cardio::kPreIntegrationSize;
   static constexpr int kClassificationSize = 4096;  // one texel per HU
   static constexpr double kHuMin = -1024.0;
   static constexpr double kHuMax = 3071.0;

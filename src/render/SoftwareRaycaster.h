@@ -43,7 +43,7 @@ struct RaycastSettings {
 
 // Range of the pre-integration table the raycaster builds from its transfer function.
 struct PreIntegrationRange {
-  int size = 512;
+  int size = kPreIntegrationSize;
   double huMin = -1024.0;
   double huMax = 3071.0;
 };

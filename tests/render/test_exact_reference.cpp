@@ -1,0 +1,90 @@
+// The converged reference (SOFTRC in double at 1/16 voxel) against EXACT, the ground truth that
+// shares none of its code (core/ExactRaycaster), through OffscreenRender's mapper table, on a
+// small phantom (96^3 at 100 x 100 so each render takes a fraction of a second; the default
+// 192^3 phantom and the head CT at 400 x 400 are measured in docs/BENCHMARKS.md). Issue 8
+// requires RMSE <= 0.1/255 over the footprint.
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+
+#include "core/ImageError.h"
+#include "io/SeriesLoader.h"
+#include "render/CameraSetup.h"
+#include "render/OffscreenRender.h"
+
+using namespace cardio;
+
+namespace {
+
+constexpr double kBound = 0.1;  // 0..255 scale
+
+const Volume& smallPhantom() {
+  static const PhaseSeries series = loadSeries("phantom:size=96");
+  return series.phase(0).volume;
+}
+
+RenderRequest request(const std::string& mapper) {
+  RenderRequest r;
+  r.mapper = mapper;
+  r.width = r.height = 100;
+  r.view = ViewSpec{30, -20, 1.0};
+  r.background = {0.1, 0.15, 0.2};
+  return r;
+}
+
+}  // namespace
+
+TEST(ExactReference, ReferenceIsWithinATenthOfAGreyLevelOfExact) {
+  for (const std::string preset : {"cardiac", "bone"}) {
+    const TransferFunction tf = TransferFunction::preset(preset);
+    const RgbaImage exact = renderImage(smallPhantom(), tf, request("exact"));
+    const RgbaImage reference = renderImage(smallPhantom(), tf, request("reference"));
+    const ImageError e = ImageError::footprint(reference, exact);
+    EXPECT_LE(e.rmse, kBound) << preset << ": max " << e.maxAbs;
+    EXPECT_GT(e.pixels, 2000u) << preset;  // the phantom covers much of the image
+    std::printf("%s: reference vs exact RMSE %.4f max %.4f over %zu pixels\n", preset.c_str(),
+                e.rmse, e.maxAbs, e.pixels);
+  }
+}
+
+TEST(ExactReference, TheTableSizeIsWhatSeparatedThem) {
+  // At 512 bins of 8 HU (the size before issue 8) the reference is several times further from
+  // EXACT than at today's kPreIntegrationSize: the table's binning of the TF's kinks, not the
+  // sample schedule, was the reference's error on the cardiac preset.
+  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const RenderRequest r = request("reference");
+  const RgbaImage exact = renderImage(smallPhantom(), tf, request("exact"));
+  const RayCamera camera = rayCamera(makeCamera(smallPhantom().geometry(), r.view), 100, 100);
+  RaycastSettings settings = RaycastSettings::reference();
+  settings.background = r.background;
+  PreIntegrationRange coarse;
+  coarse.size = 512;
+  const double coarseRmse = ImageError::footprint(
+      SoftwareRaycaster(smallPhantom(), tf, coarse).render(camera, settings), exact).rmse;
+  const double rmse = ImageError::footprint(
+      SoftwareRaycaster(smallPhantom(), tf).render(camera, settings), exact).rmse;
+  EXPECT_GT(coarseRmse, kBound);
+  EXPECT_GT(coarseRmse, 2 * rmse);
+  std::printf("reference vs exact RMSE: %.4f at 512 bins, %.4f at %d\n", coarseRmse, rmse,
+              kPreIntegrationSize);
+}
+
+TEST(ExactReference, MipIsAtLeastTheSampledMaximum) {
+  // Bone opacity rises with HU, so the exact maximum along each ray (ends and turning points of
+  // the cubic in every cell) gives at least the opacity of the reference's sampled maximum, and
+  // 1/16 voxel sampling misses little of it.
+  RenderRequest r = request("exact");
+  r.blend = BlendMode::Mip;
+  const TransferFunction tf = TransferFunction::preset("bone");
+  const RgbaImage exact = renderImage(smallPhantom(), tf, r);
+  r.mapper = "reference";
+  const RgbaImage reference = renderImage(smallPhantom(), tf, r);
+  int brighter = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) {
+      ASSERT_GE(exact.pixel(x, y)[3], reference.pixel(x, y)[3] - 1e-6f) << x << "," << y;
+      brighter += exact.pixel(x, y)[3] > reference.pixel(x, y)[3];
+    }
+  EXPECT_GT(brighter, 0);
+  EXPECT_LE(ImageError::footprint(exact, reference).rmse, 0.5);
+}
