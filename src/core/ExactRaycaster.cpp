@@ -24,24 +24,25 @@ constexpr int kMaxDepth = 30;  // halvings of one piece: 2^-30 of a cell, never 
 
 double alphaOf(double depth) { return -std::expm1(-depth); }
 
-// Real roots of a + b s + c s^2 in (0, length), ascending.
-void quadraticRoots(double a, double b, double c, double length, std::vector<double>& out) {
+// Real roots of a + b s + c s^2 in (0, length), ascending, appended to out[n...]; returns n.
+int quadraticRoots(double a, double b, double c, double length, double* out, int n) {
   double r[2];
-  int n = 0;
+  int found = 0;
   if (c == 0.0) {
-    if (b != 0.0) r[n++] = -a / b;
+    if (b != 0.0) r[found++] = -a / b;
   } else {
     const double disc = b * b - 4 * a * c;
     if (disc >= 0) {
       // The cancellation-free form of the two roots.
       const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-      r[n++] = q / c;
-      if (q != 0.0) r[n++] = a / q;
+      r[found++] = q / c;
+      if (q != 0.0) r[found++] = a / q;
     }
   }
-  if (n == 2 && r[0] > r[1]) std::swap(r[0], r[1]);
-  for (int i = 0; i < n; ++i)
-    if (r[i] > 0.0 && r[i] < length) out.push_back(r[i]);
+  if (found == 2 && r[0] > r[1]) std::swap(r[0], r[1]);
+  for (int i = 0; i < found; ++i)
+    if (r[i] > 0.0 && r[i] < length) out[n++] = r[i];
+  return n;
 }
 
 }  // namespace
@@ -168,12 +169,12 @@ bool ExactRaycaster::cellCubic(const Span& span, double t0, double t1, Cubic& cu
   return true;
 }
 
-// The cubic's turning points in (0, length): between them it is monotone.
-void ExactRaycaster::monotoneCuts(const Cubic& f, double length, std::vector<double>& cuts) const {
-  cuts.clear();
-  cuts.push_back(0.0);
-  quadraticRoots(f.p[1], 2 * f.p[2], 3 * f.p[3], length, cuts);
-  cuts.push_back(length);
+// 0, the cubic's turning points in (0, length) and length: between them it is monotone.
+int ExactRaycaster::monotoneCuts(const Cubic& f, double length, double cuts[4]) const {
+  cuts[0] = 0.0;
+  const int n = quadraticRoots(f.p[1], 2 * f.p[2], 3 * f.p[3], length, cuts, 1);
+  cuts[n] = length;
+  return n + 1;
 }
 
 // Where the cubic, monotone on [s0, s1], crosses a TF node strictly inside its range, by
@@ -237,10 +238,10 @@ void ExactRaycaster::refine(const Cubic& f, const TfSegment& seg, double s0, dou
 // One cell: cut at turning points and TF-node crossings, then integrate each visible piece.
 void ExactRaycaster::compositeCell(const Cubic& f, double length, double tolerance,
                                    std::vector<double>& cuts, Accumulator& acc) const {
-  std::vector<double> monotone;
-  monotoneCuts(f, length, monotone);
+  double monotone[4];
+  const int count = monotoneCuts(f, length, monotone);
   cuts.clear();
-  for (std::size_t m = 0; m + 1 < monotone.size(); ++m) {
+  for (int m = 0; m + 1 < count; ++m) {
     cuts.push_back(monotone[m]);
     nodeCuts(f, monotone[m], monotone[m + 1], cuts);
   }
@@ -258,10 +259,11 @@ void ExactRaycaster::compositeCell(const Cubic& f, double length, double toleran
 
 // Largest (smallest) value of the cubic on [0, length]: at an end or a turning point.
 double ExactRaycaster::extremeInCell(const Cubic& f, double length, bool maximum) const {
-  std::vector<double> points;
-  monotoneCuts(f, length, points);
-  double best = f(points.front());
-  for (double s : points) best = maximum ? std::max(best, f(s)) : std::min(best, f(s));
+  double points[4];
+  const int count = monotoneCuts(f, length, points);
+  double best = f(points[0]);
+  for (int i = 1; i < count; ++i)
+    best = maximum ? std::max(best, f(points[i])) : std::min(best, f(points[i]));
   return best;
 }
 

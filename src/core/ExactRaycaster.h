@@ -8,12 +8,12 @@
 // taken by 3-point Gauss-Legendre collocation, halved until halving changes the piece's opacity
 // and premultiplied colour by less than `tolerance`, and the pieces are composited front to
 // back (eq. 7-8) without early termination or jitter. Slow by design: a reference, not a viewer.
+#include <vector>
+
 #include "core/RayCamera.h"
 #include "core/RgbaImage.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
-
-#include <vector>
 
 namespace cardio {
 
@@ -79,7 +79,7 @@ class ExactRaycaster {
   void cellFaces(const Span& span, std::vector<double>& cuts) const;
   bool cellCubic(const Span& span, double t0, double t1, Cubic& cubic, double& lo,
                  double& hi) const;
-  void monotoneCuts(const Cubic& cubic, double length, std::vector<double>& cuts) const;
+  int monotoneCuts(const Cubic& cubic, double length, double cuts[4]) const;
   void nodeCuts(const Cubic& cubic, double s0, double s1, std::vector<double>& cuts) const;
   const TfSegment& segmentAt(double hu) const;
   void evaluate(const TfSegment& seg, double hu, double& tau, Rgb& colour) const;

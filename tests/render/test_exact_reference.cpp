@@ -59,10 +59,13 @@ TEST(ExactReference, TheTableSizeIsWhatSeparatedThem) {
   settings.background = r.background;
   PreIntegrationRange coarse;
   coarse.size = 512;
-  const double coarseRmse = ImageError::footprint(
-      SoftwareRaycaster(smallPhantom(), tf, coarse).render(camera, settings), exact).rmse;
-  const double rmse = ImageError::footprint(
-      SoftwareRaycaster(smallPhantom(), tf).render(camera, settings), exact).rmse;
+  const double coarseRmse =
+      ImageError::footprint(SoftwareRaycaster(smallPhantom(), tf, coarse).render(camera, settings),
+                            exact)
+          .rmse;
+  const double rmse =
+      ImageError::footprint(SoftwareRaycaster(smallPhantom(), tf).render(camera, settings), exact)
+          .rmse;
   EXPECT_GT(coarseRmse, kBound);
   EXPECT_GT(coarseRmse, 2 * rmse);
   std::printf("reference vs exact RMSE: %.4f at 512 bins, %.4f at %d\n", coarseRmse, rmse,
