@@ -7,5 +7,12 @@ namespace cardio {
 
 constexpr double kDefaultStepVoxels = 0.25;
 constexpr double kDefaultEarlyTermination = 0.998;
+// Bins of the pre-integration table over -1024..3071 HU. Measured against the exact integrator
+// (ExactRaycaster, docs/RENDERING.md) on the default phantom (cardiac): the reference was
+// 0.18/255 RMSE from it at 512 bins and 0.04/255 at 1024, so the reference uses 1024. HWRC and
+// SOFTRC keep 512: 1024 cost HWRC 16-25 % of its frame rate on llvmpipe for 0.04/255 less error
+// (0.456 -> 0.415/255 at the default step), which no display shows.
+constexpr int kPreIntegrationSize = 512;
+constexpr int kReferencePreIntegrationSize = 1024;
 
 }  // namespace cardio
