@@ -87,7 +87,8 @@ void ExactRaycaster::evaluate(const TfSegment& seg, double hu, double& tau, Rgb&
     colour[ch] = seg.colour0[ch] + w * (seg.colour1[ch] - seg.colour0[ch]);
 }
 
-// Own slab test in index space against the box of voxel centres [0, n - 1], from t = 0 on.
+// Own slab test in index space against the box of voxel centres [0, n - 1], from t = 0 on; an
+// axis of one voxel spans [-0.5, 0.5] (a single slice is a slab one spacing thick, RENDERING.md).
 bool ExactRaycaster::clipToBox(const Vec3& origin, const Vec3& direction, Span& span) const {
   const VolumeGeometry& g = volume_.geometry();
   span.origin = g.worldToVoxel(origin);
@@ -98,12 +99,14 @@ bool ExactRaycaster::clipToBox(const Vec3& origin, const Vec3& direction, Span& 
   }
   double enter = 0.0, exit = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
-    const double hi = g.dimensions[a] - 1.0, o = span.origin[a], d = span.direction[a];
+    const bool slice = g.dimensions[a] == 1;
+    const double lo = slice ? -0.5 : 0.0, hi = slice ? 0.5 : g.dimensions[a] - 1.0;
+    const double o = span.origin[a], d = span.direction[a];
     if (d == 0.0) {
-      if (o < 0.0 || o > hi) return false;
+      if (o < lo || o > hi) return false;
       continue;
     }
-    const double t0 = (0.0 - o) / d, t1 = (hi - o) / d;
+    const double t0 = (lo - o) / d, t1 = (hi - o) / d;
     enter = std::max(enter, std::min(t0, t1));
     exit = std::min(exit, std::max(t0, t1));
   }

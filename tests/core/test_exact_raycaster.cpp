@@ -123,6 +123,27 @@ TEST(ExactRaycaster, ConstantBoxMatchesTheClosedForm) {
   EXPECT_FALSE(exact.integrate(beside, x, {}).hit);
 }
 
+TEST(ExactRaycaster, SingleSliceIsASlabOneSpacingThick) {
+  // A 6 x 5 x 1 volume (one CT slice, 2.5 mm thick): a ray at angle theta to the slice normal
+  // crosses 2.5 / |cos theta| mm of it, so alpha = 1 - exp(-tau 2.5 / |cos theta|).
+  VolumeGeometry g;
+  g.dimensions = {6, 5, 1};
+  g.spacing = {0.8, 0.8, 2.5};
+  g.origin = {-2.0, -1.6, 10.0};
+  const Volume slice(g, 300);
+  const double alpha = 0.2;
+  const TransferFunction tf = stepBelow(1000, alpha);
+  const double tau = -std::log1p(-alpha);
+  const ExactRaycaster exact(slice, tf);
+  for (double theta : {0.0, 0.3, 0.7}) {
+    const Vec3 d{std::sin(theta), 0.0, std::cos(theta)};
+    const Vec3 centre = g.voxelToWorld({2.5, 2.0, 0.0});
+    const Vec3 origin{centre[0] - 20 * d[0], centre[1], centre[2] - 20 * d[2]};
+    expectAbsorbing(exact.integrate(origin, d, {}), tau * 2.5 / std::cos(theta), kColour,
+                    "theta " + std::to_string(theta));
+  }
+}
+
 TEST(ExactRaycaster, RenderMapsPixelsAndCompositesTheBackground) {
   // Orthographic camera looking down -z over x, y in [-8, 8] (inverse projection: NDC ->
   // world (8x, 8y, 20 - 10z)): pixels over the 9 x 5 box see its full z extent, others only
