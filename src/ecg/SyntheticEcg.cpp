@@ -36,6 +36,11 @@ constexpr double kPvcWidening = 2.5;  // Q, R, S Gaussians this much wider in ph
 constexpr double kPvcGain = 1.3;      // R height relative to a normal beat
 constexpr double kPvcTGain = -1.5;    // inverted, larger T wave
 
+// Atrial fibrillation (not in the paper): the ventricles answer an irregular atrial storm, so
+// each R-R is drawn independently around the mean, never shorter than the AV node allows.
+constexpr double kAfRrCv = 0.2;
+constexpr double kAfRrFloorS = 0.3;
+
 constexpr double kMinInternalRateHz = 1000;  // RK4 step: >= 12 steps per R-wave width b_R
 constexpr double kMaxSamples = 2e7;
 
@@ -63,7 +68,10 @@ double gaussianDensity(double f, double mean) {
 // over n s), kept as its sum of cosines so it can be read at any beat time.
 class Tachogram {
  public:
-  Tachogram(const SyntheticEcgOptions& o, double spanS, Random& random) : mean_(60.0 / o.hr) {
+  Tachogram(const SyntheticEcgOptions& o, double spanS, Random& random)
+      : mean_(60.0 / o.hr),
+        stepMean_(o.stepHr > 0 ? 60.0 / o.stepHr : mean_),
+        stepAt_(o.stepHr > 0 ? o.stepAt : spanS) {
     int n = 256;  // >= 256 s keeps the 0.01 Hz spectral peaks resolved
     while (n < spanS) n *= 2;
     const double peak = std::max(o.lfhf, 1.0) * gaussianDensity(kRsaHz, kRsaHz);
@@ -82,8 +90,9 @@ class Tachogram {
   }
 
   double meanS() const { return mean_; }
+  double meanAt(double t) const { return t < stepAt_ ? mean_ : stepMean_; }
   double at(double t) const {
-    double rr = mean_;
+    double rr = meanAt(t);
     for (const Term& term : terms_) rr += term.amplitude * std::cos(term.omega * t + term.phase);
     return rr;
   }
@@ -92,9 +101,14 @@ class Tachogram {
   struct Term {
     double omega, amplitude, phase;
   };
-  double mean_;
+  double mean_, stepMean_, stepAt_;
   std::vector<Term> terms_;
 };
+
+// One AF ventricular interval: normal around the mean R-R, cut at the floor.
+double afInterval(double meanS, Random& random) {
+  return std::max(kAfRrFloorS, meanS * (1.0 + kAfRrCv * random.normal()));
+}
 
 // The R-peak times the trajectory is steered to: omega is constant between two R peaks, so
 // theta passes 0 at each of them (as ECGSYN's piecewise-constant rrn) and pi half way.
@@ -105,7 +119,7 @@ class BeatSchedule {
     bool pvc;      // the waves at this time belong to a PVC
   };
 
-  BeatSchedule(double firstR, double endS, const Tachogram& tachogram, double pvcFraction,
+  BeatSchedule(double firstR, double endS, const Tachogram& tachogram, double pvcFraction, bool af,
                Random& random)
       : meanS_(tachogram.meanS()) {
     // Markov chain: after a normal beat the next is a PVC with probability q, after a PVC it
@@ -119,7 +133,8 @@ class BeatSchedule {
         beat.interval = (2.0 - kPvcCoupling) * sinus;
         nextPvc = false;
       } else {
-        sinus = tachogram.at(r);
+        // Warm-up beats stay regular, as they calibrate the amplitude.
+        sinus = af && r >= 0 ? afInterval(tachogram.meanAt(r), random) : tachogram.at(r);
         // Warm-up beats before t = 0 stay normal: they calibrate the amplitude.
         nextPvc = q > 0 && r >= 0 && random.uniform() < q;
         beat.interval = nextPvc ? kPvcCoupling * sinus : sinus;
@@ -190,11 +205,13 @@ State operator*(double k, const State& s) { return {k * s.x, k * s.y, k * s.z}; 
 // premature beat. The baseline z0 is added afterwards: z is linear in z0 (see generate()).
 class Model {
  public:
-  Model(const BeatSchedule& schedule, double hr)
+  Model(const BeatSchedule& schedule, double hr, bool af)
       : schedule_(schedule),
         normal_(normalWaves(hr)),
         pvc_(pvcWaves(normal_)),
-        omegaMean_(kTwoPi * hr / 60.0) {}
+        omegaMean_(kTwoPi * hr / 60.0) {
+    if (af) normal_.a[P] = 0;  // the atria fibrillate: no organised P wave
+  }
 
   State derivative(double t, const State& s) const {
     const BeatSchedule::Phase phase = schedule_.at(t);
@@ -306,10 +323,10 @@ void require(bool ok, const std::string& key, const std::string& range, double v
 SyntheticEcgOptions SyntheticEcgOptions::parse(const std::string& source) {
   const std::string prefix = "synthetic:";
   const std::string text = source.rfind(prefix, 0) == 0 ? source.substr(prefix.size()) : source;
-  const KeyValueList kv(
-      text,
-      {"hr", "hrstd", "lfhf", "rate", "duration", "noise", "wander", "pvc", "amplitude", "seed"},
-      "synthetic ECG");
+  const KeyValueList kv(text,
+                        {"hr", "hrstd", "lfhf", "rate", "duration", "noise", "wander", "pvc",
+                         "amplitude", "seed", "af", "stephr", "stepat"},
+                        "synthetic ECG");
   SyntheticEcgOptions o;
   o.hr = kv.number("hr", o.hr);
   o.hrStd = kv.number("hrstd", o.hrStd);
@@ -323,6 +340,11 @@ SyntheticEcgOptions SyntheticEcgOptions::parse(const std::string& source) {
   const int seed = kv.integer("seed", static_cast<int>(o.seed));
   require(seed >= 0, "seed", "a non-negative integer", seed);
   o.seed = static_cast<std::uint64_t>(seed);
+  const int af = kv.integer("af", 0);
+  require(af == 0 || af == 1, "af", "0 or 1", af);
+  o.af = af == 1;
+  o.stepHr = kv.number("stephr", o.stepHr);
+  o.stepAt = kv.number("stepat", o.stepAt);
   o.validate();
   return o;
 }
@@ -340,13 +362,17 @@ void SyntheticEcgOptions::validate() const {
   require(wander >= 0 && wander <= 10, "wander", "between 0 and 10 mV", wander);
   require(pvc >= 0 && pvc <= 0.5, "pvc", "between 0 and 0.5", pvc);
   require(amplitude > 0 && amplitude <= 10, "amplitude", "above 0 and at most 10 mV", amplitude);
+  require(stepHr == 0 || (stepHr >= 20 && stepHr <= 250), "stephr", "0 or between 20 and 250 bpm",
+          stepHr);
+  require(stepAt >= 0 && stepAt <= duration, "stepat", "between 0 and the duration", stepAt);
 }
 
 std::string SyntheticEcgOptions::toSource() const {
   return "synthetic:hr=" + number(hr) + ",hrstd=" + number(hrStd) + ",lfhf=" + number(lfhf) +
          ",rate=" + number(rate) + ",duration=" + number(duration) + ",noise=" + number(noise) +
          ",wander=" + number(wander) + ",pvc=" + number(pvc) + ",amplitude=" + number(amplitude) +
-         ",seed=" + std::to_string(seed);
+         ",seed=" + std::to_string(seed) + (af ? ",af=1" : "") +
+         (stepHr > 0 ? ",stephr=" + number(stepHr) + ",stepat=" + number(stepAt) : "");
 }
 
 SyntheticEcg::SyntheticEcg(const SyntheticEcgOptions& options) : options_(options) {
@@ -365,9 +391,9 @@ EcgSignal SyntheticEcg::generate() const {
 
   Random random(o.seed);
   const Tachogram tachogram(o, o.duration - tStart + 2 * rrMean, random);
-  const BeatSchedule schedule(tStart + rrMean / 2, o.duration + 2 * rrMean, tachogram, o.pvc,
+  const BeatSchedule schedule(tStart + rrMean / 2, o.duration + 2 * rrMean, tachogram, o.pvc, o.af,
                               random);
-  const Model model(schedule, o.hr);
+  const Model model(schedule, o.hr, o.af);
   const Trajectory trajectory = integrate(model, tStart, o.rate, substeps, warmup + samples);
 
   const RPeaks peaks = findRPeaks(trajectory, schedule, model, o.rate, rrMean, warmup);

@@ -23,9 +23,16 @@ struct SyntheticEcgOptions {
   double pvc = 0.0;        // fraction of beats that are premature ventricular beats, 0..0.5
   double amplitude = 1.2;  // R-peak height of a normal beat above the baseline, mV
   std::uint64_t seed = 1;
+  // Atrial fibrillation: no P wave, and each sinus R-R drawn on its own (coefficient of
+  // variation 20 %, floor 0.3 s; MIT-BIH AF episodes have 15-32 %) instead of the tachogram.
+  bool af = false;
+  // A sustained heart-rate step: from `stepAt` s on the mean rate is `stepHr` bpm (0: none).
+  double stepHr = 0.0;
+  double stepAt = 0.0;
 
   // Parses `synthetic:hr=72,duration=60,...` (the "synthetic:" prefix is optional). Keys: hr,
-  // hrstd, lfhf, rate, duration, noise, wander, pvc, amplitude, seed. Throws
+  // hrstd, lfhf, rate, duration, noise, wander, pvc, amplitude, seed, af (0 or 1), stephr,
+  // stepat. Throws
   // std::invalid_argument naming the key for an unknown key, a bad value or one out of range.
   static SyntheticEcgOptions parse(const std::string& source);
   // Throws std::invalid_argument naming the key of the first value out of range.

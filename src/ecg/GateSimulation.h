@@ -1,0 +1,49 @@
+#pragma once
+// The gating loop under a simulated clock: the ECG's samples reach the detector at their own
+// times, detected beats reach the GatingClock at their detection times, and a renderer whose
+// frame times come from a RenderTimeModel presents frames whose step and resolution the
+// StepController picks from a StepLookupTable calibrated on that model. Deterministic for a
+// seed. delayed: one frame per phase, each scheduled to be on screen at its phase instant
+// R + j dt (started the measured latency before it), budget dt. predictive: frames back to
+// back, budget dt / 2 (the display refreshes at least twice per phase), each showing the
+// cardiac time at its predicted present instant (start + measured latency).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ecg/EcgSignal.h"
+#include "ecg/GatingClock.h"
+#include "ecg/StepLookupTable.h"
+
+namespace cardio {
+
+struct GateSimulationOptions {
+  GatingClockOptions clock;
+  std::string detector = "paper";  // makeBeatDetector's names
+  RenderMode renderMode = RenderMode::Mono;
+  double renderNoise = 0.05;  // RenderTimeModel's frame-to-frame spread
+  double sourceLatencyS = 0;  // acquisition to queue
+  std::uint64_t seed = 1;
+};
+
+struct GateFrame {
+  double startS = 0, presentS = 0, renderS = 0, budgetS = 0;
+  double step = 0, resolution = 1;
+  GatedFrame shown;
+};
+
+class GateSimulation {
+ public:
+  GateSimulation(const EcgSignal& ecg, const GateSimulationOptions& options);
+  // Every frame presented over the signal, in order (none before the clock has an R-R).
+  std::vector<GateFrame> run();
+  // When the clock first had an R-R (after run()).
+  double gatedAtS() const { return gatedAtS_; }
+
+ private:
+  const EcgSignal& ecg_;
+  GateSimulationOptions options_;
+  double gatedAtS_ = 0;
+};
+
+}  // namespace cardio

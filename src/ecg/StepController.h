@@ -1,0 +1,42 @@
+#pragma once
+// Keeps each frame inside its time budget (paper sec. 3.7, Adjustment): the step comes from the
+// StepLookupTable for the budget, and after each frame the kappa rule corrects it from the
+// measured render time t~: kappa = (t~ - t) / t, s~ = s (1 + kappa). The correction is kept
+// across budget changes (it is what the table got wrong on this machine). Where the largest
+// step still misses the budget (a CPU rasteriser, a 4K window), a second control scales the
+// render resolution by (1 + kappa)^-1/2 (render time goes with the pixel count); resolution is
+// given back before the step is made smaller again. The target t is the budget less a margin
+// for the frame-to-frame spread of render times.
+#include "ecg/StepLookupTable.h"
+
+namespace cardio {
+
+struct StepSetting {
+  double step = 0;        // ray-sampling step, voxels
+  double resolution = 1;  // render resolution per axis, (0, 1]; drawn upscaled
+  double targetS = 0;     // the render time aimed at
+};
+
+class StepController {
+ public:
+  // Throws std::invalid_argument for a margin outside [0, 0.5) or a minimum resolution
+  // outside (0, 1].
+  StepController(StepLookupTable table, RenderMode mode, double margin = 0.12,
+                 double minResolution = 0.25);
+
+  // The setting for a frame with this per-frame budget (s).
+  StepSetting next(double budgetS);
+  // The frame just rendered with the last setting took this long (s).
+  void measured(double renderS);
+
+  const StepLookupTable& table() const { return table_; }
+
+ private:
+  StepLookupTable table_;
+  RenderMode mode_;
+  double margin_, minResolution_;
+  double correction_ = 1;  // the kappa rule's accumulated factor on the table's step
+  StepSetting last_;
+};
+
+}  // namespace cardio

@@ -1,0 +1,87 @@
+#include "ecg/ThresholdDetector.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace cardio {
+namespace {
+
+constexpr double kWindowS = 3.0;      // max and mean over two beats even at 40 bpm
+constexpr double kLearnS = 2.5;       // the first xi needs at least one beat
+constexpr double kRefractoryS = 0.2;  // no second beat within 200 ms of an R peak
+constexpr double kHoldS = 0.02;       // the pulse ends after 20 ms below xi (noise chatter)
+constexpr double kMaxPulseS = 0.15;   // bounded latency even when the signal stays above xi
+constexpr double kSearchS = 0.03;     // the R peak is looked for this far around the pulse
+constexpr double kBandLowHz = 0.5, kBandHighHz = 40.0;
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+ThresholdDetector::ThresholdDetector(double sampleRateHz)
+    : locator_(sampleRateHz > 0 ? sampleRateHz : 1, kLearnS + 1.0),
+      highPassAlpha_(1 / (1 + 2 * kPi * kBandLowHz / sampleRateHz)),
+      lowPassAlpha_(1 - std::exp(-2 * kPi * kBandHighHz / sampleRateHz)) {
+  if (!(sampleRateHz > 0))
+    throw std::invalid_argument("paper R-peak detector: sample rate must be positive, got " +
+                                std::to_string(sampleRateHz));
+}
+
+double ThresholdDetector::monitorBand(double millivolts) {
+  if (!bandPrimed_) {  // start from the first sample, not from a step up from 0
+    lowPassed_ = previousLowPassed_ = millivolts;
+    bandPrimed_ = true;
+  }
+  lowPassed_ += lowPassAlpha_ * (millivolts - lowPassed_);
+  highPassed_ = highPassAlpha_ * (highPassed_ + lowPassed_ - previousLowPassed_);
+  previousLowPassed_ = lowPassed_;
+  return highPassed_;
+}
+
+void ThresholdDetector::updateWindow(const Sample& s) {
+  window_.push_back(s);
+  windowSum_ += s.mv;
+  while (window_.front().t < s.t - kWindowS) {
+    windowSum_ -= window_.front().mv;
+    window_.pop_front();
+  }
+  while (!maxima_.empty() && maxima_.back().mv <= s.mv) maxima_.pop_back();
+  maxima_.push_back(s);
+  while (maxima_.front().t < s.t - kWindowS) maxima_.pop_front();
+  xi_ = (maxima_.front().mv + windowSum_ / window_.size()) / 2;
+}
+
+void ThresholdDetector::trigger(const Sample& s, double xi, double nowS,
+                                std::vector<DetectedBeat>& beats) {
+  if (s.mv >= xi) {
+    if (!inPulse_ && s.t - lastRS_ >= kRefractoryS) {
+      inPulse_ = true;
+      pulseStartS_ = s.t;
+    }
+    if (inPulse_) lastHighS_ = s.t;
+  }
+  if (!inPulse_ || (s.t - lastHighS_ < kHoldS && s.t - pulseStartS_ < kMaxPulseS)) return;
+  inPulse_ = false;
+  const double r = locator_.locate(pulseStartS_ - kSearchS, lastHighS_ + kSearchS);
+  if (r - lastRS_ < kRefractoryS) return;
+  lastRS_ = r;
+  beats.push_back({r, nowS});
+}
+
+void ThresholdDetector::push(double timeS, double millivolts, std::vector<DetectedBeat>& beats) {
+  const Sample s{timeS, monitorBand(millivolts)};
+  locator_.push(timeS, millivolts);
+  updateWindow(s);
+  if (learnt_) {
+    trigger(s, xi_, timeS, beats);
+    return;
+  }
+  learning_.push_back(s);
+  if (timeS - learning_.front().t < kLearnS) return;
+  // The first xi, from all the learnt samples, decides their beats too (decided now).
+  learnt_ = true;
+  for (const Sample& old : learning_) trigger(old, xi_, timeS, beats);
+  learning_.clear();
+}
+
+}  // namespace cardio
