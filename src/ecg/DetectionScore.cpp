@@ -7,14 +7,15 @@
 namespace cardio {
 namespace {
 
-std::vector<double> scored(const std::vector<double>& times, double fromS, const char* what) {
+std::vector<double> scored(const std::vector<double>& times, double fromS, double toS,
+                           const char* what) {
   if (!std::is_sorted(times.begin(), times.end()))
     throw std::invalid_argument(std::string("beat comparison: ") + what +
                                 " beats are not in time "
                                 "order");
   std::vector<double> kept;
   for (double t : times)
-    if (t >= fromS) kept.push_back(t);
+    if (t >= fromS && t <= toS) kept.push_back(t);
   return kept;
 }
 
@@ -22,11 +23,11 @@ std::vector<double> scored(const std::vector<double>& times, double fromS, const
 
 DetectionScore DetectionScore::compare(const std::vector<double>& referenceS,
                                        const std::vector<double>& detectedS, double windowS,
-                                       double fromS) {
+                                       double fromS, double toS) {
   if (!(windowS > 0))
     throw std::invalid_argument("beat comparison: the match window must be positive");
-  const std::vector<double> ref = scored(referenceS, fromS, "reference");
-  const std::vector<double> det = scored(detectedS, fromS, "detected");
+  const std::vector<double> ref = scored(referenceS, fromS, toS, "reference");
+  const std::vector<double> det = scored(detectedS, fromS, toS, "detected");
 
   struct Pair {
     double error;

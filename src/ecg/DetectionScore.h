@@ -16,11 +16,12 @@ struct DetectionScore {
   double medianTimingErrorS = 0;    // median |detected - reference| of the matched pairs
   double maxTimingErrorS = 0;
 
-  // Both lists in seconds, ascending. Beats before `fromS` (a learning period) are not scored.
-  // Throws std::invalid_argument for an unordered list or a window that is not positive.
+  // Both lists in seconds, ascending. Only beats in [fromS, toS] are scored (leave out a
+  // learning period, or the end of a record that a detector has not yet decided). Throws
+  // std::invalid_argument for an unordered list or a window that is not positive.
   static DetectionScore compare(const std::vector<double>& referenceS,
                                 const std::vector<double>& detectedS, double windowS = 0.15,
-                                double fromS = -1e300);
+                                double fromS = -1e300, double toS = 1e300);
 };
 
 }  // namespace cardio

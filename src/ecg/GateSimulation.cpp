@@ -53,6 +53,8 @@ GateSimulation::GateSimulation(const EcgSignal& ecg, const GateSimulationOptions
 
 std::vector<GateFrame> GateSimulation::run() {
   const bool delayed = options_.clock.mode == GatingMode::Delayed;
+  // Whole phases (the paper) are shown once each; blended ones as often as asked.
+  const int framesPerPhase = delayed && !options_.clock.interpolation ? 1 : options_.framesPerPhase;
   GatingClock clock(options_.clock);
   BeatFeed feed(ecg_, options_.detector, options_.sourceLatencyS);
   RenderTimeModel model(0.0297, 0.0492, options_.renderNoise, options_.seed);
@@ -66,7 +68,7 @@ std::vector<GateFrame> GateSimulation::run() {
       now = feed.nextEventS();
       continue;
     }
-    const double budget = delayed ? clock.phaseBudgetS() : clock.phaseBudgetS() / 2;
+    const double budget = clock.phaseBudgetS() / framesPerPhase;
     if (!control) {  // the short calibration, once the first budget is known
       gatedAtS_ = now;
       const auto calibration = [&model](RenderMode, double step) { return model.expectedS(step); };
@@ -77,7 +79,8 @@ std::vector<GateFrame> GateSimulation::run() {
         latencyS > 0 ? latencyS : model.expectedS(setting.step, setting.resolution);
     double presentAt = now + expected;
     if (delayed) {
-      presentAt = clock.nextPhaseInstant(std::max(presentAt, lastPresentS + budget / 2));
+      presentAt =
+          clock.nextPhaseInstant(std::max(presentAt, lastPresentS + budget / 2), framesPerPhase);
       if (presentAt - expected > now + 1e-9) {  // wait for the start, unless a beat comes first
         now = std::min(presentAt - expected, feed.nextEventS());
         continue;

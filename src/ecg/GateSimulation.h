@@ -3,10 +3,11 @@
 // times, detected beats reach the GatingClock at their detection times, and a renderer whose
 // frame times come from a RenderTimeModel presents frames whose step and resolution the
 // StepController picks from a StepLookupTable calibrated on that model. Deterministic for a
-// seed. delayed: one frame per phase, each scheduled to be on screen at its phase instant
-// R + j dt (started the measured latency before it), budget dt. predictive: frames back to
-// back, budget dt / 2 (the display refreshes at least twice per phase), each showing the
-// cardiac time at its predicted present instant (start + measured latency).
+// seed. delayed: frames scheduled to be on screen at the phase instants R + j dt / f (started
+// the measured latency before them), budget dt / f, with f = 1 frame per phase for whole
+// phases (the paper) and f = framesPerPhase when blending. predictive: frames back to back,
+// budget dt / framesPerPhase, each showing the cardiac time at its predicted present instant
+// (start + measured latency).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct GateSimulationOptions {
   RenderMode renderMode = RenderMode::Mono;
   double renderNoise = 0.05;  // RenderTimeModel's frame-to-frame spread
   double sourceLatencyS = 0;  // acquisition to queue
+  int framesPerPhase = 2;     // refresh at least every dt / 2 (issue 9)
   std::uint64_t seed = 1;
 };
 

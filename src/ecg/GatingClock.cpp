@@ -28,8 +28,8 @@ double GatingClock::intervalS() const {
   return options_.mode == GatingMode::Delayed ? lastIntervalS_ : estimator_.predictedS();
 }
 
-double GatingClock::nextPhaseInstant(double earliestS) const {
-  const double n = static_cast<double>(options_.phases);
+double GatingClock::nextPhaseInstant(double earliestS, int framesPerPhase) const {
+  const double n = static_cast<double>(options_.phases) * framesPerPhase;
   double start = lastRS_, dt = lastIntervalS_ / n;
   if (earliestS > lastRS_ + lastIntervalS_) {  // past the replay: the predicted next cycle
     start = lastRS_ + lastIntervalS_;

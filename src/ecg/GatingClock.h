@@ -46,7 +46,8 @@ class GatingClock {
   double phaseBudgetS() const { return intervalS() / options_.phases; }  // dt = dT / N
   // Delayed mode: the first phase instant R + j dt at or after `earliestS` (past the replay,
   // of the predicted cycle after it).
-  double nextPhaseInstant(double earliestS) const;
+  // With `framesPerPhase` > 1, the instants between phases too (R + j dt / framesPerPhase).
+  double nextPhaseInstant(double earliestS, int framesPerPhase = 1) const;
   // What a frame that will be on screen at `presentS` shows. Needs gated().
   GatedFrame present(double presentS);
 

@@ -86,7 +86,7 @@ double PanTompkinsDetector::rrAverage2() const {
 
 void PanTompkinsDetector::acceptQrs(const Peak& p, double nowS, std::vector<DetectedBeat>& beats) {
   const double r = locator_.locate(p.t - kRSearchFromS, p.t - kRSearchToS);
-  lastQrsPeakS_ = p.t;
+  lastQrsPeakS_ = searchFromS_ = p.t;
   lastQrsSlope_ = p.slope;
   haveSearchBack_ = false;
   if (r - lastRS_ < kRefractoryS) return;
@@ -129,12 +129,17 @@ void PanTompkinsDetector::classify(const Peak& p, double nowS, std::vector<Detec
 
 void PanTompkinsDetector::searchBack(double sampleS, double nowS,
                                      std::vector<DetectedBeat>& beats) {
-  if (!haveSearchBack_ || rr1_.empty()) return;
-  if (sampleS - lastQrsPeakS_ < kSearchBackFactor * rrAverage2()) return;
-  if (searchBack_.value > thresholdI1() / 2) {
+  if (rr1_.empty()) return;
+  if (sampleS - searchFromS_ < kSearchBackFactor * rrAverage2()) return;
+  if (haveSearchBack_ && searchBack_.value > thresholdI1() / 2) {
     spki_ = 0.25 * searchBack_.value + 0.75 * spki_;
     acceptQrs(searchBack_, nowS, beats);
+    return;
   }
+  // Nothing even at THRESHOLD I2: an artefact has lifted the signal level above the beats
+  // that follow it. Halve it, and look again one average R-R later.
+  spki_ /= 2;
+  searchFromS_ = sampleS - (kSearchBackFactor - 1) * rrAverage2();
   haveSearchBack_ = false;
 }
 

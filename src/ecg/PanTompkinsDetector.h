@@ -61,6 +61,7 @@ class PanTompkinsDetector : public BeatDetector {
 
   double spki_ = 0, npki_ = 0;
   double lastQrsPeakS_ = -1e300, lastQrsSlope_ = 0, lastRS_ = -1e300;
+  double searchFromS_ = -1e300;  // the search-back clock: the last QRS, or the last halving
   bool haveSearchBack_ = false;
   Peak searchBack_{0, 0, 0};  // the largest noise peak since the last QRS
   std::deque<double> rr1_, rr2_;

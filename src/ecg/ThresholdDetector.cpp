@@ -1,5 +1,6 @@
 #include "ecg/ThresholdDetector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,12 +8,16 @@
 namespace cardio {
 namespace {
 
-constexpr double kWindowS = 3.0;      // max and mean over two beats even at 40 bpm
-constexpr double kLearnS = 2.5;       // the first xi needs at least one beat
-constexpr double kRefractoryS = 0.2;  // no second beat within 200 ms of an R peak
-constexpr double kHoldS = 0.02;       // the pulse ends after 20 ms below xi (noise chatter)
-constexpr double kMaxPulseS = 0.15;   // bounded latency even when the signal stays above xi
-constexpr double kSearchS = 0.03;     // the R peak is looked for this far around the pulse
+constexpr double kWindowS = 2.0;  // max and mean over a beat even at 40 bpm; an artefact
+                                  // raises xi for no longer than this
+constexpr double kLearnS = 2.0;   // the first xi needs at least one beat
+// No second beat within 200 ms of an R peak, nor within 35 % of the last R-R (the T wave on a
+// swaying baseline can reach xi; a premature beat comes later than that).
+constexpr double kRefractoryS = 0.2;
+constexpr double kRefractoryRrShare = 0.35;
+constexpr double kHoldS = 0.02;      // the pulse ends after 20 ms below xi (noise chatter)
+constexpr double kMaxPulseS = 0.15;  // bounded latency even when the signal stays above xi
+constexpr double kSearchS = 0.03;    // the R peak is looked for this far around the pulse
 constexpr double kBandLowHz = 0.5, kBandHighHz = 40.0;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -51,10 +56,14 @@ void ThresholdDetector::updateWindow(const Sample& s) {
   xi_ = (maxima_.front().mv + windowSum_ / window_.size()) / 2;
 }
 
+double ThresholdDetector::refractoryS() const {
+  return std::max(kRefractoryS, kRefractoryRrShare * lastRrS_);
+}
+
 void ThresholdDetector::trigger(const Sample& s, double xi, double nowS,
                                 std::vector<DetectedBeat>& beats) {
   if (s.mv >= xi) {
-    if (!inPulse_ && s.t - lastRS_ >= kRefractoryS) {
+    if (!inPulse_ && s.t - lastRS_ >= refractoryS()) {
       inPulse_ = true;
       pulseStartS_ = s.t;
     }
@@ -63,7 +72,8 @@ void ThresholdDetector::trigger(const Sample& s, double xi, double nowS,
   if (!inPulse_ || (s.t - lastHighS_ < kHoldS && s.t - pulseStartS_ < kMaxPulseS)) return;
   inPulse_ = false;
   const double r = locator_.locate(pulseStartS_ - kSearchS, lastHighS_ + kSearchS);
-  if (r - lastRS_ < kRefractoryS) return;
+  if (r - lastRS_ < refractoryS()) return;
+  if (lastRS_ > -1e299) lastRrS_ = r - lastRS_;
   lastRS_ = r;
   beats.push_back({r, nowS});
 }

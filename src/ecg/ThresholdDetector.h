@@ -29,6 +29,7 @@ class ThresholdDetector : public BeatDetector {
     double t, mv;
   };
   void updateWindow(const Sample& s);
+  double refractoryS() const;
   void trigger(const Sample& s, double xi, double nowS, std::vector<DetectedBeat>& beats);
 
   double monitorBand(double millivolts);
@@ -46,6 +47,7 @@ class ThresholdDetector : public BeatDetector {
   bool inPulse_ = false;
   double pulseStartS_ = 0, lastHighS_ = 0;
   double lastRS_ = -1e300;
+  double lastRrS_ = 0;
 };
 
 }  // namespace cardio
