@@ -77,7 +77,10 @@ nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool i
                       {"mean_resolution", e.meanResolution},
                       {"detector", detector},
                       {"source", scenario.source}};
-  if (e.pvcDisturbedBeats >= 0) j["pvc_disturbed_beats"] = e.pvcDisturbedBeats;
+  if (e.pvcDisturbedBeats >= 0) {
+    j["pvc_disturbed_beats"] = e.pvcDisturbedBeats;
+    j["pvc_disturbed_beats_after_pause"] = e.pvcLaterDisturbedBeats;
+  }
   if (e.stepSettleBeats >= 0) j["step_settle_beats"] = e.stepSettleBeats;
   return j;
 }

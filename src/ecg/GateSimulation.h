@@ -24,7 +24,7 @@ struct GateSimulationOptions {
   RenderMode renderMode = RenderMode::Mono;
   double renderNoise = 0.05;  // RenderTimeModel's frame-to-frame spread
   double sourceLatencyS = 0;  // acquisition to queue
-  int framesPerPhase = 2;     // refresh at least every dt / 2 (issue 9)
+  int framesPerPhase = 3;     // refresh at least every dt / 2 (issue 9): every dt / 3
   std::uint64_t seed = 1;
 };
 

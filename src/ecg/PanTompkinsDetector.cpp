@@ -52,6 +52,9 @@ PanTompkinsDetector::PanTompkinsDetector(double sampleRateHz)
 }
 
 PanTompkinsDetector::Integrated PanTompkinsDetector::filter(double timeS, double millivolts) {
+  if (squares_.empty()) {  // as if the first value had always been there: no start-up step
+    highPass_.x1 = highPass_.x2 = millivolts;
+  }
   const double bp = lowPass_.step(highPass_.step(millivolts));
   std::copy_backward(bp_, bp_ + 4, bp_ + 5);
   bp_[0] = bp;

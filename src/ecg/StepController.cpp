@@ -20,7 +20,13 @@ StepSetting StepController::next(double budgetS) {
   last_.step = std::clamp(s, table_.minStep(), table_.maxStep());
   // Keep the correction where the step can follow it, so that it does not wind up.
   correction_ = last_.step / table_.step(mode_, budgetS);
-  last_.targetS = (1 - margin_) * budgetS;
+  const double target = (1 - margin_) * budgetS;
+  // A shorter budget while the resolution is scaled: scale it with the budget at once (render
+  // time goes with the pixel count), before kappa sees the frame.
+  if (last_.resolution < 1 && last_.targetS > 0 && target < last_.targetS)
+    last_.resolution =
+        std::clamp(last_.resolution * std::sqrt(target / last_.targetS), minResolution_, 1.0);
+  last_.targetS = target;
   return last_;
 }
 

@@ -55,7 +55,7 @@ SyncError SyncError::measure(const std::vector<GateFrame>& frames, const EcgSign
   const double n = static_cast<double>(clock.phases);
   SyncError s;
   std::vector<double> errors;
-  std::map<std::size_t, std::pair<double, int>> perCycle;  // sum |error|, frames
+  std::map<std::size_t, std::vector<double>> perCycle;     // |error| of each frame
   std::map<long long, std::set<long long>> shownPerCycle;  // display cycle -> phases shown
   long long previousPhase = 0;
   double previousPosition = 0, stepSum = 0, resolutionSum = 0;
@@ -64,8 +64,7 @@ SyncError SyncError::measure(const std::vector<GateFrame>& frames, const EcgSign
     std::size_t cycle = 0;
     if (f.presentS < fromS || !frameError(f, r, clock.mode, e, cycle)) continue;
     errors.push_back(std::abs(e));
-    perCycle[cycle].first += std::abs(e);
-    ++perCycle[cycle].second;
+    perCycle[cycle].push_back(std::abs(e));
     if (f.renderS > f.budgetS) ++s.overBudget;
     stepSum += f.step;
     resolutionSum += f.resolution;
@@ -98,8 +97,8 @@ SyncError SyncError::measure(const std::vector<GateFrame>& frames, const EcgSign
   // Disturbed cycles.
   std::map<std::size_t, double> cycleMean;
   std::vector<double> means;
-  for (const auto& [cycle, acc] : perCycle) {
-    cycleMean[cycle] = acc.first / acc.second;
+  for (const auto& [cycle, cycleErrors] : perCycle) {
+    cycleMean[cycle] = percentile(cycleErrors, 0.5);
     means.push_back(cycleMean[cycle]);
   }
   const double target = clock.mode == GatingMode::Delayed ? kDelayedTargetMs : kPredictiveTargetMs;
@@ -109,11 +108,19 @@ SyncError SyncError::measure(const std::vector<GateFrame>& frames, const EcgSign
     return it != cycleMean.end() && it->second > s.disturbedAboveMs;
   };
   const std::size_t firstScored = cycleMean.begin()->first, lastScored = cycleMean.rbegin()->first;
+  const auto isolatedPvc = [&](std::size_t i) {
+    if (!ecg.rPeakIsPvc[i]) return false;
+    for (std::size_t j = i - 2; j <= i + 3; ++j)
+      if (j != i && ecg.rPeakIsPvc[j]) return false;
+    return true;
+  };
   for (std::size_t i = 0; i < r.size() && i < ecg.rPeakIsPvc.size(); ++i) {
-    if (!ecg.rPeakIsPvc[i] || i < firstScored + 1 || i + 3 > lastScored) continue;
-    int count = 0;
+    if (i < firstScored + 2 || i + 3 > lastScored || !isolatedPvc(i)) continue;
+    int count = 0, later = 0;
     for (std::size_t c = i - 1; c <= i + 2; ++c) count += disturbed(c);
+    for (std::size_t c = i + 1; c <= i + 2; ++c) later += disturbed(c);
     s.pvcDisturbedBeats = std::max(s.pvcDisturbedBeats, count);
+    s.pvcLaterDisturbedBeats = std::max(s.pvcLaterDisturbedBeats, later);
   }
   if (stepAtS >= 0) {
     std::size_t first = 0;

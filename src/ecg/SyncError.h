@@ -4,8 +4,11 @@
 // delayed mode, against the ECG one cycle earlier, the paper's definition: the display replays
 // the cycle before). Also the phases the display skipped (never shown in a cycle of the
 // display) and repeated (shown again after another phase in the same cycle), its largest
-// backward step, the frames over their budget, and how many beats a PVC or a rate step
-// disturbed (cycles whose mean error exceeds the mode's p95 target, or twice the median cycle's).
+// backward step, the frames over their budget, and how many beats an isolated PVC or a rate
+// step disturbed: cycles whose median frame error exceeds the mode's p95 target (10 ms
+// delayed, 25 ms predictive) or twice that of the median cycle, among the cycle the PVC cuts
+// short, its compensatory pause and the two after; after a step, the last such cycle within
+// ten beats.
 #include <cstddef>
 #include <vector>
 
@@ -21,9 +24,10 @@ struct SyncError {
   double maxBackwardPhases = 0;
   std::size_t overBudget = 0;  // frames whose render time exceeded their budget
   double meanStep = 0, meanResolution = 0;
-  int pvcDisturbedBeats = -1;   // most cycles one PVC disturbed; -1 without PVCs
-  int stepSettleBeats = -1;     // beats after a rate step until undisturbed; -1 without a step
-  double disturbedAboveMs = 0;  // the cycle error that counts as disturbed
+  int pvcDisturbedBeats = -1;       // most cycles one PVC disturbed; -1 without PVCs
+  int pvcLaterDisturbedBeats = -1;  // of those, after its compensatory pause
+  int stepSettleBeats = -1;         // beats after a rate step until undisturbed; -1 without a step
+  double disturbedAboveMs = 0;      // the cycle error that counts as disturbed
 
   // `ecg` must carry its true R peaks. Frames presented before `fromS`, or outside the true
   // beats, are not scored. `stepAtS` < 0: no rate step. Throws std::invalid_argument for an

@@ -15,10 +15,11 @@ constexpr double kLearnS = 2.0;   // the first xi needs at least one beat
 // swaying baseline can reach xi; a premature beat comes later than that).
 constexpr double kRefractoryS = 0.2;
 constexpr double kRefractoryRrShare = 0.35;
-constexpr double kHoldS = 0.02;      // the pulse ends after 20 ms below xi (noise chatter)
+constexpr double kHoldS = 0.01;      // the pulse ends after 10 ms below xi (noise chatter)
 constexpr double kMaxPulseS = 0.15;  // bounded latency even when the signal stays above xi
 constexpr double kSearchS = 0.03;    // the R peak is looked for this far around the pulse
 constexpr double kBandLowHz = 0.5, kBandHighHz = 40.0;
+constexpr double kMinSwingMv = 0.1;  // below this between max and mean: no ECG (lead off)
 constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
@@ -53,7 +54,9 @@ void ThresholdDetector::updateWindow(const Sample& s) {
   while (!maxima_.empty() && maxima_.back().mv <= s.mv) maxima_.pop_back();
   maxima_.push_back(s);
   while (maxima_.front().t < s.t - kWindowS) maxima_.pop_front();
-  xi_ = (maxima_.front().mv + windowSum_ / window_.size()) / 2;
+  const double mean = windowSum_ / window_.size();
+  swing_ = maxima_.front().mv - mean;
+  xi_ = (maxima_.front().mv + mean) / 2;
 }
 
 double ThresholdDetector::refractoryS() const {
@@ -62,7 +65,7 @@ double ThresholdDetector::refractoryS() const {
 
 void ThresholdDetector::trigger(const Sample& s, double xi, double nowS,
                                 std::vector<DetectedBeat>& beats) {
-  if (s.mv >= xi) {
+  if (s.mv >= xi && swing_ >= kMinSwingMv) {
     if (!inPulse_ && s.t - lastRS_ >= refractoryS()) {
       inPulse_ = true;
       pulseStartS_ = s.t;

@@ -44,6 +44,7 @@ class ThresholdDetector : public BeatDetector {
   std::vector<Sample> learning_;  // the first seconds, replayed once xi is known
   bool learnt_ = false;
   double xi_ = 0;
+  double swing_ = 0;  // recent maximum less mean
   bool inPulse_ = false;
   double pulseStartS_ = 0, lastHighS_ = 0;
   double lastRS_ = -1e300;

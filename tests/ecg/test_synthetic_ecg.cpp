@@ -271,3 +271,50 @@ TEST(SyntheticEcg, RefusesBadOptionsNamingTheKey) {
   o.rate = 10;
   EXPECT_THROW(SyntheticEcg{o}, std::invalid_argument);
 }
+
+TEST(SyntheticEcg, AtrialFibrillationHasIrregularRrAboveTheFloorAndNoPWave) {
+  const EcgSignal af = generate("hr=90,af=1,duration=300,rate=250,noise=0,wander=0,seed=3");
+  const std::vector<double> rr = intervals(af.rPeakTimesS);
+  const double m = mean(rr);
+  double var = 0;
+  for (double v : rr) var += (v - m) * (v - m);
+  const double cv = std::sqrt(var / rr.size()) / m;
+  EXPECT_NEAR(cv, 0.2, 0.03) << "MIT-BIH AF episodes: 15-32 %";
+  EXPECT_NEAR(m, 60.0 / 90, 0.03);
+  EXPECT_GE(*std::min_element(rr.begin(), rr.end()), 0.3 - 1.0 / 250);
+  // Consecutive intervals are independent (sinus: strongly correlated).
+  double lag1 = 0;
+  for (std::size_t i = 1; i < rr.size(); ++i) lag1 += (rr[i] - m) * (rr[i - 1] - m);
+  EXPECT_LT(std::abs(lag1 / (rr.size() - 1) / var * rr.size()), 0.2);
+  // No P wave: the 250-50 ms before each R (the P wave in sinus) stays near the baseline;
+  // only beats after a long R-R, whose window the previous T wave does not reach.
+  const EcgSignal sinus = generate("hr=60,duration=300,rate=250,noise=0,wander=0,seed=3");
+  const auto pWave = [](const EcgSignal& s) {
+    double top = 0;
+    for (std::size_t i = 1; i < s.rPeakTimesS.size(); ++i) {
+      const double r = s.rPeakTimesS[i];
+      if (r - s.rPeakTimesS[i - 1] < 0.8) continue;
+      for (double t = r - 0.25; t < r - 0.05; t += 1.0 / 250)
+        top = std::max(top, s.millivolts[static_cast<std::size_t>(t * 250)]);
+    }
+    return top;
+  };
+  EXPECT_GT(pWave(sinus), 0.05);
+  EXPECT_LT(pWave(af), 0.5 * pWave(sinus));
+}
+
+TEST(SyntheticEcg, RateStepChangesTheMeanRateAtItsTime) {
+  const EcgSignal s = generate("hr=60,stephr=90,stepat=30,hrstd=0,duration=60,rate=250");
+  std::vector<double> before, after;
+  for (std::size_t i = 1; i < s.rPeakTimesS.size(); ++i)
+    (s.rPeakTimesS[i - 1] < 30 ? before : after).push_back(s.rPeakTimesS[i] - s.rPeakTimesS[i - 1]);
+  EXPECT_NEAR(mean(before), 1.0, 0.01);
+  EXPECT_NEAR(mean(after), 60.0 / 90, 0.01);
+  const SyntheticEcgOptions o = SyntheticEcgOptions::parse("hr=60,stephr=90,stepat=30,af=1");
+  EXPECT_EQ(SyntheticEcgOptions::parse(o.toSource()).toSource(), o.toSource());
+  EXPECT_TRUE(SyntheticEcgOptions::parse(o.toSource()).af);
+  EXPECT_THROW(SyntheticEcgOptions::parse("af=2"), std::invalid_argument);
+  EXPECT_THROW(SyntheticEcgOptions::parse("stephr=5"), std::invalid_argument);
+  EXPECT_THROW(SyntheticEcgOptions::parse("stephr=90,stepat=100,duration=30"),
+               std::invalid_argument);
+}
