@@ -2,16 +2,20 @@
 // [--no-interpolation] [--json]`: the sync error of the ECG-gated display, per scenario and
 // mode, under the simulated clock (ECG with true R peaks, render times from the calibrated
 // model with noise; deterministic).
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
 #include "Command.h"
+#include "ecg/BeatDetector.h"
 #include "ecg/GateScenario.h"
 #include "ecg/GateSimulation.h"
 #include "ecg/SyncError.h"
 #include "io/EcgRecordLoader.h"
+#include "render/BenchmarkPlot.h"
 
 namespace cardio {
 namespace {
@@ -29,7 +33,11 @@ const char* const kUsage =
     "  --no-interpolation  show whole phases, as the paper does\n"
     "  --detector          paper (default) or pan-tompkins\n"
     "  --phases            phases per R-R (default 10)\n"
+    "  --plot FILE.png     the first run's ECG, detected R marks, and the shown against the\n"
+    "                      true cardiac time, over 6 s (needs an X display)\n"
     "  --json              one JSON object per scenario and mode\n";
+
+constexpr double kPlotFromS = 20, kPlotSpanS = 6;
 
 // Scoring starts this long after the clock first gates (the detector's learning and the
 // first R-R are behind it).
@@ -45,8 +53,54 @@ const char* modeName(GatingMode mode) {
   return mode == GatingMode::Delayed ? "delayed" : "predictive";
 }
 
+// The ECG (mV), a spike at each detected R, and below it the R-R share shown by each frame at
+// its present instant against the true one (delayed: one cycle earlier), as 0..1 mapped under
+// the trace.
+void writePlot(const EcgSignal& ecg, const std::vector<GateFrame>& frames, GatingMode mode,
+               const std::string& detector, const std::string& title, const std::string& png) {
+  const double from = std::min(kPlotFromS, std::max(0.0, ecg.durationS() - kPlotSpanS));
+  const double to = from + kPlotSpanS;
+  PlotSeries trace{"ECG (mV)", {}, {}}, marks{"detected R", {}, {}};
+  PlotSeries shown{"shown R-R share (0..1 at -2.5..-1.5)", {}, {}};
+  PlotSeries truth{"true R-R share", {}, {}};
+  for (std::size_t n = 0; n < ecg.millivolts.size(); ++n)
+    if (ecg.timeOf(n) >= from && ecg.timeOf(n) <= to) {
+      trace.x.push_back(ecg.timeOf(n));
+      trace.y.push_back(ecg.millivolts[n]);
+    }
+  const auto beatDetector = makeBeatDetector(detector, ecg.sampleRateHz);
+  marks.x.push_back(from);
+  marks.y.push_back(-1.2);
+  for (const DetectedBeat& b : detectBeats(*beatDetector, ecg))
+    if (b.rTimeS >= from && b.rTimeS <= to) {
+      marks.x.insert(marks.x.end(), {b.rTimeS - 0.002, b.rTimeS, b.rTimeS + 0.002});
+      marks.y.insert(marks.y.end(), {-1.2, -0.6, -1.2});
+    }
+  for (const GateFrame& f : frames) {
+    double error = 0;
+    std::size_t cycle = 0;
+    if (f.presentS < from || f.presentS > to) continue;
+    if (!SyncError::frameError(f, ecg.rPeakTimesS, mode, error, cycle)) continue;
+    shown.x.push_back(f.presentS);
+    shown.y.push_back(f.shown.fraction - 2.5);
+    truth.x.push_back(f.presentS);
+    const double t =
+        f.shown.fraction - error / 1000 / (ecg.rPeakTimesS[cycle + 1] - ecg.rPeakTimesS[cycle]);
+    truth.y.push_back(t - std::floor(t) - 2.5);
+  }
+  PlotSpec spec;
+  spec.title = title;
+  spec.xLabel = "time (s)";
+  spec.yLabel = "mV; R-R share";
+  spec.logX = spec.logY = false;
+  spec.width = 1200;
+  spec.height = 500;
+  writeBenchmarkPlot({trace, marks, shown, truth}, spec, png);
+}
+
 nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool interpolated,
-                           const std::string& detector, std::size_t phases) {
+                           const std::string& detector, std::size_t phases,
+                           const std::string& plot) {
   const EcgSignal ecg = loadEcgRecord(scenario.source);
   if (ecg.rPeakTimesS.size() < 3)
     throw std::invalid_argument("gate: " + scenario.source +
@@ -82,6 +136,11 @@ nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool i
     j["pvc_disturbed_beats_after_pause"] = e.pvcLaterDisturbedBeats;
   }
   if (e.stepSettleBeats >= 0) j["step_settle_beats"] = e.stepSettleBeats;
+  if (!plot.empty())
+    writePlot(
+        ecg, frames, mode, detector,
+        scenario.name + ", " + modeName(mode) + (interpolated ? ", blended" : ", whole phases"),
+        plot);
   return j;
 }
 
@@ -99,7 +158,7 @@ void printText(const nlohmann::json& j) {
 }
 
 int runGate(const std::vector<std::string>& argv) {
-  const ArgParser args(argv, {"source", "mode", "clock", "detector", "phases"},
+  const ArgParser args(argv, {"source", "mode", "clock", "detector", "phases", "plot"},
                        {"json", "no-interpolation"});
   if (args.helpRequested()) {
     std::cout << kUsage;
@@ -119,10 +178,12 @@ int runGate(const std::vector<std::string>& argv) {
   if (const auto source = args.value("source")) scenarios = {{*source, *source}};
   const std::string detector = args.value("detector", "paper");
   const bool interpolated = !args.has("no-interpolation");
+  std::string plot = args.value("plot", "");
   for (const GateScenario& scenario : scenarios)
     for (const GatingMode mode : modes) {
-      const nlohmann::json j =
-          runScenario(scenario, mode, interpolated, detector, static_cast<std::size_t>(phases));
+      const nlohmann::json j = runScenario(scenario, mode, interpolated, detector,
+                                           static_cast<std::size_t>(phases), plot);
+      plot.clear();  // the first run only
       if (args.has("json"))
         std::cout << j.dump() << "\n";
       else
