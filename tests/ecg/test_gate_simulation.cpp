@@ -82,7 +82,7 @@ TEST(GateSimulation, SinusPredictiveMeetsTheTargetsFrom72AndStaysUnderThePredict
     EXPECT_EQ(r.error.overBudget, 0u) << name;
     EXPECT_EQ(r.error.skipped, 0u) << name;
     EXPECT_LE(r.error.maxBackwardPhases, 1.0 + 1e-9) << name;
-    // At 40 and 60 bpm the generator's 1 bpm HRV makes the next R-R unknowable to 28 and 14
+    // At 40 and 60 bpm the generator's 1 bpm HRV makes the next R-R unknowable to 35 and 15
     // ms (median): the sync error stays under that, not under the targets.
     EXPECT_LT(r.error.meanMs, medianPredictionErrorMs(ecgOf(name))) << name;
     if (name == "sinus-40" || name == "sinus-60") continue;
