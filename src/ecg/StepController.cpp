@@ -16,31 +16,37 @@ StepController::StepController(StepLookupTable table, RenderMode mode, double ma
 }
 
 StepSetting StepController::next(double budgetS) {
-  const double s = table_.step(mode_, budgetS) * correction_;
-  last_.step = std::clamp(s, table_.minStep(), table_.maxStep());
+  const double tableStep = table_.step(mode_, budgetS);
+  // While the resolution is scaled the step stays at the largest: full resolution first.
+  if (measuredResolution_ < 1) correction_ = table_.maxStep() / tableStep;
+  last_.step = std::clamp(tableStep * correction_, table_.minStep(), table_.maxStep());
   // Keep the correction where the step can follow it, so that it does not wind up.
-  correction_ = last_.step / table_.step(mode_, budgetS);
-  const double target = (1 - margin_) * budgetS;
-  // A shorter budget while the resolution is scaled: scale it with the budget at once (render
-  // time goes with the pixel count), before kappa sees the frame.
-  if (last_.resolution < 1 && last_.targetS > 0 && target < last_.targetS)
-    last_.resolution =
-        std::clamp(last_.resolution * std::sqrt(target / last_.targetS), minResolution_, 1.0);
-  last_.targetS = target;
+  correction_ = last_.step / tableStep;
+  last_.targetS = (1 - margin_) * budgetS;
+  // Resolution, where the step cannot do it alone: from the last frame measured, scaled to this
+  // step (as the table's calibration says) and to full resolution (time goes with the pixel
+  // count), the resolution that meets this target. Asking again gives the same answer.
+  const bool atLargestStep = last_.step >= table_.maxStep() * (1 - 1e-9);
+  last_.resolution = 1;
+  if (measuredS_ > 0 && atLargestStep) {
+    const double stepRatio =
+        table_.calibratedS(mode_, last_.step) / table_.calibratedS(mode_, measuredStep_);
+    const double fullResolutionS =
+        measuredS_ / (measuredResolution_ * measuredResolution_) * stepRatio;
+    last_.resolution = std::clamp(std::sqrt(last_.targetS / fullResolutionS), minResolution_, 1.0);
+  }
   return last_;
 }
 
 void StepController::measured(double renderS) {
   if (!(renderS > 0) || last_.targetS <= 0) return;
+  measuredS_ = renderS;
+  measuredStep_ = last_.step;
+  measuredResolution_ = last_.resolution;
+  // While the resolution is scaled, next() sets it; the step waits at the largest step until
+  // full resolution is back.
+  if (last_.resolution < 1) return;
   const double kappa = (renderS - last_.targetS) / last_.targetS;
-  const bool tooSlow = kappa > 0;
-  const bool atLargestStep = last_.step >= table_.maxStep() * (1 - 1e-9);
-  // Resolution first goes back up to full, then the step comes down; down it goes only
-  // when the largest step is already too slow.
-  if ((tooSlow && atLargestStep) || (!tooSlow && last_.resolution < 1)) {
-    last_.resolution = std::clamp(last_.resolution / std::sqrt(1 + kappa), minResolution_, 1.0);
-    return;
-  }
   correction_ *= 1 + kappa;  // s~ = s (1 + kappa)
 }
 

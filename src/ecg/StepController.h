@@ -4,9 +4,10 @@
 // measured render time t~: kappa = (t~ - t) / t, s~ = s (1 + kappa). The correction is kept
 // across budget changes (it is what the table got wrong on this machine). Where the largest
 // step still misses the budget (a CPU rasteriser, a 4K window), a second control scales the
-// render resolution by (1 + kappa)^-1/2 (render time goes with the pixel count); resolution is
-// given back before the step is made smaller again. The target t is the budget less a margin
-// for the frame-to-frame spread of render times.
+// render resolution to (t / t~_full)^1/2, t~_full the last frame's time at full resolution
+// (render time goes with the pixel count; for the last frame this is kappa's (1 + kappa)^-1/2),
+// at once for a new budget; resolution is given back before the step is made smaller again. The
+// target t is the budget less a margin for the frame-to-frame spread of render times.
 #include "ecg/StepLookupTable.h"
 
 namespace cardio {
@@ -36,6 +37,7 @@ class StepController {
   RenderMode mode_;
   double margin_, minResolution_;
   double correction_ = 1;  // the kappa rule's accumulated factor on the table's step
+  double measuredS_ = 0, measuredStep_ = 0, measuredResolution_ = 1;  // the last frame
   StepSetting last_;
 };
 

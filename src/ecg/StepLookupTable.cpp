@@ -46,6 +46,7 @@ StepLookupTable StepLookupTable::calibrate(const Calibration& renderTime, double
     throw std::invalid_argument("step lookup table: step range must be positive and not empty");
   if (!(budgetS > 0)) throw std::invalid_argument("step lookup table: budget must be positive");
   StepLookupTable table;
+  table.calibration_ = renderTime;
   table.minStep_ = minStep;
   table.maxStep_ = maxStep;
   const double first = std::max(kRowSpacingS, budgetS - kRowSpacingS * (rows / 2));

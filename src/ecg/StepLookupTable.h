@@ -37,12 +37,15 @@ class StepLookupTable {
   std::size_t rows() const { return budgets_.size(); }
   double budgetS(std::size_t row) const { return budgets_.at(row); }
   double cell(RenderMode mode, std::size_t row) const;
+  // The calibration the table was built from: how the render time changes with the step.
+  double calibratedS(RenderMode mode, double step) const { return calibration_(mode, step); }
   double minStep() const { return minStep_; }
   double maxStep() const { return maxStep_; }
 
  private:
   std::vector<double> budgets_;
   std::array<std::vector<double>, kRenderModes> steps_;
+  Calibration calibration_;
   double minStep_ = 0, maxStep_ = 0;
 };
 

@@ -165,3 +165,20 @@ TEST(GateSimulation, SameSeedSameFrames) {
     EXPECT_EQ(a.frames[i].presentS, b.frames[i].presentS);
   EXPECT_EQ(a.error.meanMs, b.error.meanMs);
 }
+
+TEST(GateSimulation, EveryFrameOfEveryScenarioStaysInsideItsBudget) {
+  // The step table, the kappa rule and the resolution control, on the llvmpipe render model
+  // with +-5 % noise, through every rate change the scenarios hold.
+  for (const GateScenario& s : gateScenarios())
+    for (const GatingMode mode : {GatingMode::Delayed, GatingMode::Predictive})
+      for (const bool blended : {true, false}) {
+        const GateRun r = run(s.name, mode, blended);
+        EXPECT_EQ(r.error.overBudget, 0u) << s.name << " " << static_cast<int>(mode) << blended;
+        for (const GateFrame& f : r.frames) {
+          ASSERT_GE(f.resolution, 0.25);
+          ASSERT_LE(f.resolution, 1.0);
+          ASSERT_GE(f.step, 0.125);
+          ASSERT_LE(f.step, 2.0);
+        }
+      }
+}
