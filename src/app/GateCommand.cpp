@@ -130,6 +130,7 @@ nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool i
                       {"mean_step", e.meanStep},
                       {"mean_resolution", e.meanResolution},
                       {"detector", detector},
+                      {"render_mode", renderModeName(o.renderMode)},
                       {"source", scenario.source}};
   if (e.pvcDisturbedBeats >= 0) {
     j["pvc_disturbed_beats"] = e.pvcDisturbedBeats;

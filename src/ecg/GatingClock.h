@@ -51,9 +51,6 @@ class GatingClock {
   // What a frame that will be on screen at `presentS` shows. Needs gated().
   GatedFrame present(double presentS);
 
-  const GatingClockOptions& options() const { return options_; }
-  const RrEstimator& estimator() const { return estimator_; }
-
  private:
   double positionAt(double presentS) const;
 

@@ -16,6 +16,7 @@ constexpr double kRegularCv = 0.05;
 }  // namespace
 
 double RrEstimator::averageS() const {
+  if (accepted_.empty()) throw std::logic_error("R-R estimator: no interval yet");
   return std::accumulate(accepted_.begin(), accepted_.end(), 0.0) / accepted_.size();
 }
 

@@ -16,10 +16,10 @@ class RrEstimator {
   // std::invalid_argument for one that is not positive.
   bool addInterval(double rrS);
 
-  bool ready() const { return !accepted_.empty(); }
-  double averageS() const;    // mean of the last 8 accepted intervals
-  double predictedS() const;  // the next interval
-  double lastS() const { return last_; }
+  // Mean of the last 8 accepted intervals, and the next interval expected; both throw
+  // std::logic_error before the first interval.
+  double averageS() const;
+  double predictedS() const;
   // Regular: the accepted intervals vary by less than 5 % (sinus, with or without ectopy;
   // atrial fibrillation is not).
   bool regular() const;

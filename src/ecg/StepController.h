@@ -30,8 +30,6 @@ class StepController {
   // The frame just rendered with the last setting took this long (s).
   void measured(double renderS);
 
-  const StepLookupTable& table() const { return table_; }
-
  private:
   StepLookupTable table_;
   RenderMode mode_;

@@ -21,8 +21,6 @@ class ThresholdDetector : public BeatDetector {
 
   void push(double timeS, double millivolts, std::vector<DetectedBeat>& beats) override;
   std::string name() const override { return "paper"; }
-  // The present xi, mV.
-  double threshold() const { return xi_; }
 
  private:
   struct Sample {

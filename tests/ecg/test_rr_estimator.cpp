@@ -9,6 +9,7 @@ using namespace cardio;
 
 TEST(RrEstimator, AveragesTheLastEightAcceptedIntervals) {
   RrEstimator e;
+  EXPECT_THROW(e.predictedS(), std::logic_error);
   for (double rr : {0.80, 0.82, 0.84, 0.86, 0.88, 0.90, 0.92, 0.94, 0.96, 0.98})
     EXPECT_TRUE(e.addInterval(rr));
   EXPECT_NEAR(e.averageS(), (0.84 + 0.98) / 2, 1e-12);  // 0.84 .. 0.98
