@@ -92,9 +92,12 @@ class Tachogram {
   double meanS() const { return mean_; }
   double meanAt(double t) const { return t < stepAt_ ? mean_ : stepMean_; }
   double at(double t) const {
-    double rr = meanAt(t);
-    for (const Term& term : terms_) rr += term.amplitude * std::cos(term.omega * t + term.phase);
-    return rr;
+    double variation = 0;
+    for (const Term& term : terms_)
+      variation += term.amplitude * std::cos(term.omega * t + term.phase);
+    // After a rate step the same heart-rate spread: sd(RR) goes as RR^2 (1 without a step).
+    const double scale = meanAt(t) / mean_;
+    return meanAt(t) + variation * scale * scale;
   }
 
  private:
