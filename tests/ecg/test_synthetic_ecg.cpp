@@ -310,6 +310,19 @@ TEST(SyntheticEcg, RateStepChangesTheMeanRateAtItsTime) {
     (s.rPeakTimesS[i - 1] < 30 ? before : after).push_back(s.rPeakTimesS[i] - s.rPeakTimesS[i - 1]);
   EXPECT_NEAR(mean(before), 1.0, 0.01);
   EXPECT_NEAR(mean(after), 60.0 / 90, 0.01);
+  // The heart-rate spread stays: sd(RR) = 60 sd(HR) / HR^2, a quarter at twice the rate.
+  const EcgSignal hrv = generate("hr=60,stephr=120,stepat=150,hrstd=2,duration=300,rate=250");
+  std::vector<double> slow, fast;
+  for (std::size_t i = 1; i < hrv.rPeakTimesS.size(); ++i)
+    (hrv.rPeakTimesS[i - 1] < 150 ? slow : fast)
+        .push_back(hrv.rPeakTimesS[i] - hrv.rPeakTimesS[i - 1]);
+  const auto sd = [](const std::vector<double>& v) {
+    const double m = mean(v);
+    double var = 0;
+    for (std::size_t i = 2; i < v.size(); ++i) var += (v[i] - m) * (v[i] - m);
+    return std::sqrt(var / (v.size() - 2));
+  };
+  EXPECT_NEAR(sd(fast) / sd(slow), 0.25, 0.1);
   const SyntheticEcgOptions o = SyntheticEcgOptions::parse("hr=60,stephr=90,stepat=30,af=1");
   EXPECT_EQ(SyntheticEcgOptions::parse(o.toSource()).toSource(), o.toSource());
   EXPECT_TRUE(SyntheticEcgOptions::parse(o.toSource()).af);
