@@ -12,6 +12,7 @@
 #include "Command.h"
 #include "bench/BenchmarkPlot.h"
 #include "bench/CineBenchmark.h"
+#include "bench/ErrorFloorBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
 #include "bench/RaycastBenchmark.h"
 
@@ -37,7 +38,11 @@ const char* kUsage =
     "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n"
     "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
-    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n";
+    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
+    "--suite floors [--head PATH] [--mappers ...] [--steps ...] [--size WxH] [--datasets ...]:\n"
+    "where VTK's error floors come from:\n"
+    "registration probes (centroid against the projected true position, pixels) and, on the\n"
+    "phantom and the head CT, hwrc at VTK's early termination and VTK's mappers aligned.\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -351,6 +356,28 @@ int runInterpolationBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+int runFloorBench(const ArgParser& args, bool json) {
+  FloorSuiteConfig config =
+      FloorSuiteConfig::standard(args.value("head", ".cache/samples/cranium/cranium.mhd"));
+  RaycastSuiteConfig o;  // the raycast suite's --size, --steps, --datasets, --mappers
+  o.datasets = config.datasets;
+  o.steps = config.steps;
+  o.width = config.width;
+  o.height = config.height;
+  applyOverrides(args, o);
+  config.datasets = o.datasets;
+  config.steps = o.steps;
+  config.width = o.width;
+  config.height = o.height;
+  config.mappers = o.mappers;
+  runFloorSuite(
+      config,
+      [&](const ProbeRecord& r) { std::cout << (json ? r.toJson() : r.toText()) << std::endl; },
+      [&](const FloorRecord& r) { std::cout << (json ? r.toJson() : r.toText()) << std::endl; },
+      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
@@ -363,6 +390,7 @@ int runBench(const std::vector<std::string>& argv) {
   const bool json = args.has("json");
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
+  if (args.value("suite", "") == "floors") return runFloorBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -385,7 +413,8 @@ int runBench(const std::vector<std::string>& argv) {
     else if (suite == "raycast")
       config = RaycastSuiteConfig::full(args.value("head", ".cache/samples/cranium/cranium.mhd"));
     else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
+      throw UsageError("unknown suite '" + suite +
+                       "' (known: raycast, quick, 4d, interpolation, floors)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -262,4 +262,10 @@ RgbaImage renderImage(const Volume& volume, const TransferFunction& tf,
   return renderTimed(volume, tf, request).image;
 }
 
+RenderResult renderVtkMapper(const Volume& volume, const TransferFunction& tf,
+                             const RenderRequest& request, vtkVolumeMapper* mapper) {
+  validate(request);
+  return renderWithVtk(volume, tf, request, mapper, false);
+}
+
 }  // namespace cardio

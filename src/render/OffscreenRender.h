@@ -16,6 +16,8 @@
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
 
+class vtkVolumeMapper;
+
 namespace cardio {
 
 struct RenderRequest {
@@ -57,5 +59,10 @@ RenderResult renderSeries(const PhaseSeries& series, std::size_t phase, const Tr
 std::size_t nearerPhase(const PhaseSeries& series, double fraction);
 RgbaImage renderImage(const Volume& volume, const TransferFunction& tf,
                       const RenderRequest& request);
+
+// Any VTK volume mapper the caller has set up (its input is set here), drawn like vtk-gpu and
+// vtk-cpu and read back from the 8-bit window; the mapper stays the caller's to inspect.
+RenderResult renderVtkMapper(const Volume& volume, const TransferFunction& tf,
+                             const RenderRequest& request, vtkVolumeMapper* mapper);
 
 }  // namespace cardio
