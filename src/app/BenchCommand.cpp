@@ -370,11 +370,11 @@ int runFloorBench(const ArgParser& args, bool json) {
   config.width = o.width;
   config.height = o.height;
   config.mappers = o.mappers;
-  runFloorSuite(
-      config,
-      [&](const ProbeRecord& r) { std::cout << (json ? r.toJson() : r.toText()) << std::endl; },
-      [&](const FloorRecord& r) { std::cout << (json ? r.toJson() : r.toText()) << std::endl; },
-      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  const auto print = [&](const auto& r) {
+    std::cout << (json ? r.toJson() : r.toText()) << std::endl;
+  };
+  runFloorSuite(config, print, print, print,
+                [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
   return 0;
 }
 

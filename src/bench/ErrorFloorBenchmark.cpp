@@ -313,17 +313,10 @@ std::string FloorRecord::toText() const {
 }
 
 std::string FloorRecord::toJson() const {
-  return nlohmann::json{{"suite", "floors"},
-                        {"kind", "floor"},
-                        {"dataset", dataset},
-                        {"mapper", mapper},
-                        {"variant", variant},
-                        {"step", step},
-                        {"width", width},
-                        {"height", height},
-                        {"rmse", rmse},
-                        {"max_err", maxErr},
-                        {"ms", ms}}
+  return nlohmann::json{{"suite", "floors"}, {"kind", "floor"},    {"dataset", dataset},
+                        {"mapper", mapper},  {"variant", variant}, {"step", step},
+                        {"width", width},    {"height", height},   {"rmse", rmse},
+                        {"max_err", maxErr}, {"ms", ms},           {"pixels", pixels}}
       .dump();
 }
 
@@ -341,22 +334,91 @@ struct FloorVariant {
   double earlyTermination;
 };
 
-// The footprint less the pixels where `image` has nothing at all but the reference is more
-// than half opaque: rays the mapper dropped, not ones it got slightly wrong.
+// The footprint less the pixels where `image` has nothing at all but the reference has more
+// than 0.1 opacity: rays the mapper dropped, not ones it got slightly wrong.
 std::vector<std::uint8_t> footprintWithoutDroppedRays(const RgbaImage& image,
                                                       const RgbaImage& reference) {
   std::vector<std::uint8_t> mask(image.pixelCount());
   for (std::size_t p = 0; p < mask.size(); ++p) {
     const float a = image.rgba()[4 * p + 3], r = reference.rgba()[4 * p + 3];
-    mask[p] = (a > 1e-4f || r > 1e-4f) && !(a == 0.0f && r > 0.5f);
+    mask[p] = (a > 1e-4f || r > 1e-4f) && !(a == 0.0f && r > 0.1f);
   }
   return mask;
 }
 
 }  // namespace
 
+double fixedPointSlab(double opacityPerUnit, double unitMm, double stepMm, double lengthMm) {
+  const unsigned scale = 32767, half = 0x7fff;  // VTKKW_FP_SCALE and the rounding term
+  const double alphaStep = 1.0 - std::pow(1.0 - opacityPerUnit, stepMm / unitMm);
+  const unsigned alpha = unsigned(alphaStep * scale + 0.5);  // the scalar opacity table
+  const unsigned colour = (scale * alpha + half) >> 15;      // white times opacity
+  unsigned accumulated = 0, remaining = scale;
+  const int samples = int(std::lround(lengthMm / stepMm));
+  for (int k = 0; k < samples && remaining >= 0xff; ++k) {
+    accumulated += (colour * remaining + half) >> 15;
+    remaining = (remaining * (scale - alpha) + half) >> 15;
+  }
+  return std::min(accumulated, scale) / double(scale);
+}
+
+SlabRecord measureSlab(double opacityPerUnit, double step) {
+  RegistrationProbe box;
+  for (auto& p : registrationProbes())
+    if (p.name == "box") box = std::move(p);
+  const VolumeGeometry& g = box.volume.geometry();
+  TransferFunction tf;  // flat: every sample has the same opacity, white
+  tf.addColor(-1000, {1, 1, 1});
+  tf.addColor(1000, {1, 1, 1});
+  tf.addOpacity(-1000, opacityPerUnit);
+  tf.addOpacity(1000, opacityPerUnit);
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.view = box.view;  // anterior, parallel: the centre ray crosses the box along j
+  request.step = step;
+  request.jitter = false;
+  request.earlyTermination = 1.0;
+  SlabRecord r;
+  r.opacityPerMm = opacityPerUnit;
+  r.step = step;
+  r.lengthMm = (g.dimensions[1] - 1) * g.spacing[1];
+  const double tau = -std::log1p(-opacityPerUnit) / tf.unitDistanceMm();
+  r.exact = -std::expm1(-tau * r.lengthMm);
+  const double stepMm = step * std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  r.fixedPointModel = fixedPointSlab(opacityPerUnit, tf.unitDistanceMm(), stepMm, r.lengthMm);
+  request.mapper = "hwrc";
+  r.hwrc = renderTimed(box.volume, tf, request).image.pixel(32, 32)[0];
+  request.mapper = "vtk-cpu";
+  r.vtkCpuRays = renderVtkCpuImages(box.volume, tf, request).rays.pixel(32, 32)[0];
+  return r;
+}
+
+std::string SlabRecord::toJson() const {
+  return nlohmann::json{{"suite", "floors"},
+                        {"kind", "slab"},
+                        {"opacity_per_mm", opacityPerMm},
+                        {"step", step},
+                        {"length_mm", lengthMm},
+                        {"exact", exact},
+                        {"hwrc", hwrc},
+                        {"vtk_cpu_rays", vtkCpuRays},
+                        {"fixed_point_model", fixedPointModel}}
+      .dump();
+}
+
+std::string SlabRecord::toText() const {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "slab  opacity %.4f/mm step %-6.3g exact %7.3f  hwrc %+7.3f  vtk-cpu rays %+7.3f  "
+                "15-bit model %+7.3f  (/255, vs exact)",
+                opacityPerMm, step, 255 * exact, 255 * (hwrc - exact), 255 * (vtkCpuRays - exact),
+                255 * (fixedPointModel - exact));
+  return line;
+}
+
 FloorSuiteResult runFloorSuite(const FloorSuiteConfig& config,
                                const std::function<void(const ProbeRecord&)>& onProbe,
+                               const std::function<void(const SlabRecord&)>& onSlab,
                                const std::function<void(const FloorRecord&)>& onFloor,
                                const std::function<void(const std::string&)>& progress) {
   std::vector<std::string> mappers = config.mappers;
@@ -376,6 +438,12 @@ FloorSuiteResult runFloorSuite(const FloorSuiteConfig& config,
         result.probes.push_back(measureProbe(probe, mapper, size, config.probeStep));
         onProbe(result.probes.back());
       }
+  for (double opacity : config.slabOpacities)
+    for (double step : config.steps) {
+      progress("slab opacity " + std::to_string(opacity) + " step " + std::to_string(step));
+      result.slabs.push_back(measureSlab(opacity, step));
+      onSlab(result.slabs.back());
+    }
   const std::vector<FloorVariant> variants = {
       {"hwrc", "ert 0.998 (default)", kDefaultEarlyTermination},
       {"hwrc", "ert 1-1/255 (vtk-gpu's)", kVtkGpuEarlyTermination},

@@ -83,6 +83,22 @@ inline const char* const kVtkCpuRays = "vtk-cpu-rays";
 ProbeRecord measureProbe(const RegistrationProbe& probe, const std::string& mapper, int size,
                          double step);
 
+// A uniform box seen straight through (the box probe's grid, a flat white transfer function):
+// the centre pixel's light against the closed form 1 - exp(-tau L), for hwrc and for vtk-cpu's
+// ray image, beside a replay of vtk-cpu's 15-bit compositing (fixedPointSlab).
+struct SlabRecord {
+  double opacityPerMm = 0, step = 0, lengthMm = 0;
+  double exact = 0, hwrc = 0, vtkCpuRays = 0, fixedPointModel = 0;  // 0..1
+  std::string toJson() const;
+  std::string toText() const;
+};
+SlabRecord measureSlab(double opacityPerUnit, double step);
+
+// VTK 9.1's fixed-point compositing of round(lengthMm / stepMm) equal samples of a white medium
+// (vtkFixedPointVolumeRayCastHelper's macros): the per-sample opacity table rounded to 15
+// bits, and every product rounded up by adding 0x7fff before the shift. Returns the light.
+double fixedPointSlab(double opacityPerUnit, double unitMm, double stepMm, double lengthMm);
+
 struct FloorRecord {
   std::string dataset, mapper, variant;  // variant: the early termination, "ray image", ...
   double step = 0;
@@ -100,7 +116,8 @@ struct FloorSuiteConfig {
   std::vector<std::string> mappers;  // empty: every mapper (the reference included)
   std::vector<BenchmarkDataset> datasets;
   std::string preset = "cardiac";
-  std::vector<double> steps{0.5, 0.25, 0.125};
+  std::vector<double> steps{1, 0.5, 0.25, 0.125, 0.0625};
+  std::vector<double> slabOpacities{0.03, 0.003};  // per mm
   int width = 256, height = 256;
   ViewSpec view;  // the raycast suite's first orbit view
 
@@ -109,6 +126,7 @@ struct FloorSuiteConfig {
 
 struct FloorSuiteResult {
   std::vector<ProbeRecord> probes;
+  std::vector<SlabRecord> slabs;
   std::vector<FloorRecord> floors;
 };
 
@@ -116,6 +134,7 @@ struct FloorSuiteResult {
 // done. Throws std::invalid_argument for an unknown mapper.
 FloorSuiteResult runFloorSuite(const FloorSuiteConfig& config,
                                const std::function<void(const ProbeRecord&)>& onProbe,
+                               const std::function<void(const SlabRecord&)>& onSlab,
                                const std::function<void(const FloorRecord&)>& onFloor,
                                const std::function<void(const std::string&)>& progress);
 

@@ -103,17 +103,33 @@ TEST(ErrorFloorBenchmark, TheBoxSpansVoxelCentres) {
   }
 }
 
+TEST(ErrorFloorBenchmark, VtkCpusFixedPointCompositingBiasesAUniformSlabUpwards) {
+  for (double opacity : {0.03, 0.003}) {
+    const SlabRecord r = measureSlab(opacity, 0.0625);
+    const double exact = 1 - std::pow(1 - opacity, r.lengthMm);  // unit distance 1 mm
+    EXPECT_NEAR(r.exact, exact, 1e-12);
+    EXPECT_NEAR(255 * r.hwrc, 255 * exact, 0.05) << opacity;
+    // About a grey level brighter than the closed form, as the 15-bit replay predicts.
+    EXPECT_GT(255 * (r.vtkCpuRays - exact), 0.5) << opacity;
+    EXPECT_NEAR(255 * r.vtkCpuRays, 255 * r.fixedPointModel, 0.5) << opacity;
+  }
+  // With exact arithmetic the replay would give the closed form: one sample of a slab is
+  // the per-sample opacity itself, to 15 bits.
+  EXPECT_NEAR(fixedPointSlab(0.5, 1.0, 1.0, 1.0), 0.5, 1.0 / 32767);
+}
+
 TEST(ErrorFloorBenchmark, SuiteMeasuresEveryVariantAndRefusesUnknownMappers) {
   FloorSuiteConfig c;
   c.probeSizes = {64};
   c.mappers = {"softrc"};
   c.datasets = {{"tiny", "phantom:size=32,phases=1,noise=0"}};
   c.steps = {0.5};
+  c.slabOpacities = {0.03};
   c.width = c.height = 48;
   int probes = 0, floors = 0;
   const FloorSuiteResult r = runFloorSuite(
-      c, [&](const ProbeRecord&) { ++probes; }, [&](const FloorRecord&) { ++floors; },
-      [](const std::string&) {});
+      c, [&](const ProbeRecord&) { ++probes; }, [](const SlabRecord&) {},
+      [&](const FloorRecord&) { ++floors; }, [](const std::string&) {});
   EXPECT_EQ(probes, 5);  // five probes, one mapper, one size
   EXPECT_EQ(r.probes.size(), 5u);
   // Per step: hwrc at three early terminations, vtk-gpu, and five measures of one vtk-cpu run.
@@ -129,10 +145,10 @@ TEST(ErrorFloorBenchmark, SuiteMeasuresEveryVariantAndRefusesUnknownMappers) {
     }
   }
   c.mappers = {"no-such-mapper"};
-  EXPECT_THROW(
-      runFloorSuite(
-          c, [](const ProbeRecord&) {}, [](const FloorRecord&) {}, [](const std::string&) {}),
-      std::invalid_argument);
+  EXPECT_THROW(runFloorSuite(
+                   c, [](const ProbeRecord&) {}, [](const SlabRecord&) {},
+                   [](const FloorRecord&) {}, [](const std::string&) {}),
+               std::invalid_argument);
 }
 
 }  // namespace
