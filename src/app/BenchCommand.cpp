@@ -40,9 +40,10 @@ const char* kUsage =
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
     "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
     "--suite floors [--head PATH] [--mappers ...] [--steps ...] [--size WxH] [--datasets ...]:\n"
-    "where VTK's error floors come from:\n"
-    "registration probes (centroid against the projected true position, pixels) and, on the\n"
-    "phantom and the head CT, hwrc at VTK's early termination and VTK's mappers aligned.\n";
+    "where VTK's error floors come from: registration probes drawn by --mappers (centroid\n"
+    "against the projected true position, pixels), a uniform slab against its closed form, and\n"
+    "on each data set hwrc at each VTK mapper's early termination, vtk-gpu, and vtk-cpu as\n"
+    "displayed and as its own ray image (docs/BENCHMARKS.md, \"VTK's error floors\").\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;

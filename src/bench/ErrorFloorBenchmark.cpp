@@ -322,8 +322,7 @@ std::string FloorRecord::toJson() const {
 
 FloorSuiteConfig FloorSuiteConfig::standard(const std::string& headCtPath) {
   FloorSuiteConfig c;
-  c.datasets = {{"phantom", "phantom:phases=1"}};
-  if (std::filesystem::exists(headCtPath)) c.datasets.push_back({"head", headCtPath});
+  c.datasets = {{"phantom", "phantom:phases=1"}, {"head", headCtPath}};
   return c;
 }
 
@@ -416,6 +415,66 @@ std::string SlabRecord::toText() const {
   return line;
 }
 
+namespace {
+
+// One data set against its reference: hwrc at three early terminations, vtk-gpu, and one
+// vtk-cpu render measured five ways, at every step.
+void measureFloors(const FloorSuiteConfig& config, const BenchmarkDataset& dataset,
+                   FloorSuiteResult& result, const std::function<void(const FloorRecord&)>& onFloor,
+                   const std::function<void(const std::string&)>& progress) {
+  static const std::vector<FloorVariant> variants = {
+      {"hwrc", "ert 0.998 (default)", kDefaultEarlyTermination},
+      {"hwrc", "ert 1-1/255 (vtk-gpu's)", kVtkGpuEarlyTermination},
+      {"hwrc", "ert 1-255/32767 (vtk-cpu's)", kVtkCpuEarlyTermination},
+      {"vtk-gpu", "as displayed", kDefaultEarlyTermination}};
+  progress("loading " + dataset.name + " (" + dataset.input + ")");
+  const PhaseSeries series = loadSeries(dataset.input);
+  const Volume& volume = series.phase(0).volume;
+  const TransferFunction tf = TransferFunction::preset(config.preset);
+  RenderRequest request;
+  request.width = config.width;
+  request.height = config.height;
+  request.view = config.view;
+  request.jitter = false;  // the reference and VTK's mappers (as set up here) do not jitter
+  request.mapper = "reference";
+  progress(dataset.name + ": reference");
+  const RgbaImage reference = renderImage(volume, tf, request);
+  const auto emit = [&](const std::string& mapper, const std::string& variant, double step,
+                        const ImageError& e, double ms) {
+    result.floors.push_back({dataset.name + "/" + config.preset, mapper, variant, step,
+                             config.width, config.height, e.rmse, e.maxAbs, ms, e.pixels});
+    onFloor(result.floors.back());
+  };
+  for (double step : config.steps) {
+    request.step = step;
+    for (const auto& v : variants) {
+      progress(dataset.name + ": " + v.mapper + " " + v.variant + " step " + std::to_string(step));
+      request.mapper = v.mapper;
+      request.earlyTermination = v.earlyTermination;
+      const RenderResult r = renderTimed(volume, tf, request);
+      emit(v.mapper, v.variant, step, ImageError::footprint(r.image.quantized8(), reference),
+           r.milliseconds);
+    }
+    progress(dataset.name + ": vtk-cpu step " + std::to_string(step));
+    request.mapper = "vtk-cpu";
+    const VtkCpuImages cpu = renderVtkCpuImages(volume, tf, request);
+    const double ms = cpu.displayed.milliseconds;
+    const RgbaImage rays = cpu.rays.quantized8();
+    emit("vtk-cpu", "as displayed", step, ImageError::footprint(cpu.displayed.image, reference),
+         ms);
+    emit(kVtkCpuRays, "ray image", step, ImageError::footprint(rays, reference), ms);
+    emit(kVtkCpuRays, "ray image, no dropped rays", step,
+         ImageError::masked(rays, reference, footprintWithoutDroppedRays(rays, reference)), ms);
+    // Not against the reference: how well the display model explains the window's image.
+    emit("vtk-cpu", "displayed vs ray image", step,
+         ImageError::footprint(cpu.displayed.image, rays), ms);
+    emit("vtk-cpu", "displayed vs display model", step,
+         ImageError::footprint(cpu.displayed.image, cpu.modelled.quantized8()), ms);
+  }
+}
+
+}  // namespace
+
 FloorSuiteResult runFloorSuite(const FloorSuiteConfig& config,
                                const std::function<void(const ProbeRecord&)>& onProbe,
                                const std::function<void(const SlabRecord&)>& onSlab,
@@ -444,57 +503,13 @@ FloorSuiteResult runFloorSuite(const FloorSuiteConfig& config,
       result.slabs.push_back(measureSlab(opacity, step));
       onSlab(result.slabs.back());
     }
-  const std::vector<FloorVariant> variants = {
-      {"hwrc", "ert 0.998 (default)", kDefaultEarlyTermination},
-      {"hwrc", "ert 1-1/255 (vtk-gpu's)", kVtkGpuEarlyTermination},
-      {"hwrc", "ert 1-255/32767 (vtk-cpu's)", kVtkCpuEarlyTermination},
-      {"vtk-gpu", "as displayed", kDefaultEarlyTermination}};
   for (const auto& dataset : config.datasets) {
-    progress("loading " + dataset.name + " (" + dataset.input + ")");
-    const PhaseSeries series = loadSeries(dataset.input);
-    const Volume& volume = series.phase(0).volume;
-    const TransferFunction tf = TransferFunction::preset(config.preset);
-    RenderRequest request;
-    request.width = config.width;
-    request.height = config.height;
-    request.view = config.view;
-    request.jitter = false;  // the reference and VTK's mappers (as set up here) do not jitter
-    request.mapper = "reference";
-    progress(dataset.name + ": reference");
-    const RgbaImage reference = renderImage(volume, tf, request);
-    const auto emit = [&](const std::string& mapper, const std::string& variant, double step,
-                          const ImageError& e, double ms) {
-      result.floors.push_back({dataset.name + "/" + config.preset, mapper, variant, step,
-                               config.width, config.height, e.rmse, e.maxAbs, ms, e.pixels});
-      onFloor(result.floors.back());
-    };
-    for (double step : config.steps) {
-      request.step = step;
-      for (const auto& v : variants) {
-        progress(dataset.name + ": " + v.mapper + " " + v.variant + " step " +
-                 std::to_string(step));
-        request.mapper = v.mapper;
-        request.earlyTermination = v.earlyTermination;
-        const RenderResult r = renderTimed(volume, tf, request);
-        emit(v.mapper, v.variant, step, ImageError::footprint(r.image.quantized8(), reference),
-             r.milliseconds);
-      }
-      progress(dataset.name + ": vtk-cpu step " + std::to_string(step));
-      request.mapper = "vtk-cpu";
-      const VtkCpuImages cpu = renderVtkCpuImages(volume, tf, request);
-      const double ms = cpu.displayed.milliseconds;
-      const RgbaImage rays = cpu.rays.quantized8();
-      emit("vtk-cpu", "as displayed", step, ImageError::footprint(cpu.displayed.image, reference),
-           ms);
-      emit(kVtkCpuRays, "ray image", step, ImageError::footprint(rays, reference), ms);
-      emit(kVtkCpuRays, "ray image, no dropped rays", step,
-           ImageError::masked(rays, reference, footprintWithoutDroppedRays(rays, reference)), ms);
-      // Not against the reference: how well the display model explains the window's image.
-      emit("vtk-cpu", "displayed vs ray image", step,
-           ImageError::footprint(cpu.displayed.image, rays), ms);
-      emit("vtk-cpu", "displayed vs display model", step,
-           ImageError::footprint(cpu.displayed.image, cpu.modelled.quantized8()), ms);
+    const bool generated = dataset.input.rfind("phantom:", 0) == 0;
+    if (!generated && !std::filesystem::exists(dataset.input)) {
+      progress(dataset.name + ": " + dataset.input + " not found, not measured");
+      continue;
     }
+    measureFloors(config, dataset, result, onFloor, progress);
   }
   return result;
 }

@@ -130,8 +130,9 @@ struct FloorSuiteResult {
   std::vector<FloorRecord> floors;
 };
 
-// `onProbe` / `onFloor` see each record as it is measured, `progress` one line of what is being
-// done. Throws std::invalid_argument for an unknown mapper.
+// `onProbe`, `onSlab` and `onFloor` see each record as it is measured, `progress` one line of
+// what is being done (also naming a data set file that is missing, which is then not
+// measured). Throws std::invalid_argument for an unknown mapper.
 FloorSuiteResult runFloorSuite(const FloorSuiteConfig& config,
                                const std::function<void(const ProbeRecord&)>& onProbe,
                                const std::function<void(const SlabRecord&)>& onSlab,

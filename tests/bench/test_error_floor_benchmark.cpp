@@ -122,14 +122,17 @@ TEST(ErrorFloorBenchmark, SuiteMeasuresEveryVariantAndRefusesUnknownMappers) {
   FloorSuiteConfig c;
   c.probeSizes = {64};
   c.mappers = {"softrc"};
-  c.datasets = {{"tiny", "phantom:size=32,phases=1,noise=0"}};
+  c.datasets = {{"tiny", "phantom:size=32,phases=1,noise=0"}, {"gone", "/no/such/head.mhd"}};
   c.steps = {0.5};
   c.slabOpacities = {0.03};
   c.width = c.height = 48;
   int probes = 0, floors = 0;
+  std::string said;
   const FloorSuiteResult r = runFloorSuite(
       c, [&](const ProbeRecord&) { ++probes; }, [](const SlabRecord&) {},
-      [&](const FloorRecord&) { ++floors; }, [](const std::string&) {});
+      [&](const FloorRecord&) { ++floors; }, [&](const std::string& line) { said += line + "\n"; });
+  // The missing data set is named, not silently dropped, and nothing is measured on it.
+  EXPECT_NE(said.find("gone: /no/such/head.mhd not found"), std::string::npos) << said;
   EXPECT_EQ(probes, 5);  // five probes, one mapper, one size
   EXPECT_EQ(r.probes.size(), 5u);
   // Per step: hwrc at three early terminations, vtk-gpu, and five measures of one vtk-cpu run.
