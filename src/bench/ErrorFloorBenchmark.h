@@ -3,10 +3,10 @@
 // registration probes: a bright voxel, one-voxel-thick planes and a uniform box at known world
 // positions in a volume with an off-centre origin and anisotropic spacing, drawn by every
 // mapper in parallel projection; each image's intensity-weighted centroid and RMS width are
-// set against the true position projected with the camera's own vectors. Then, on real data
-// against the reference: hwrc with VTK 9.1's fixed early termination (1 - 1/255) beside hwrc
-// at the default, and VTK's mappers with their volume shifted by the offset the probes
-// measured, beside the unshifted ones.
+// set against the true position projected with the camera's own vectors. Then a uniform slab
+// against its closed form (vtk-cpu's 15-bit compositing), and on real data against the
+// reference: hwrc at its default early termination and at each VTK mapper's fixed one, vtk-gpu,
+// and vtk-cpu both as displayed and as its own ray image before its display stage.
 #include <functional>
 #include <string>
 #include <vector>
