@@ -15,6 +15,7 @@
 #include "Command.h"
 #include "bench/BenchmarkPlot.h"
 #include "bench/CineBenchmark.h"
+#include "bench/ErrorFloorBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
 #include "bench/RaycastBenchmark.h"
 
@@ -40,7 +41,12 @@ const char* kUsage =
     "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n"
     "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
-    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n";
+    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
+    "--suite floors [--head PATH] [--mappers ...] [--steps ...] [--size WxH] [--datasets ...]:\n"
+    "where VTK's error floors come from: registration probes drawn by --mappers (centroid\n"
+    "against the projected true position, pixels), a uniform slab against its closed form, and\n"
+    "on each data set hwrc at each VTK mapper's early termination, vtk-gpu, and vtk-cpu as\n"
+    "displayed and as its own ray image (docs/BENCHMARKS.md, \"VTK's error floors\").\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -356,6 +362,28 @@ int runInterpolationBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+int runFloorBench(const ArgParser& args, bool json) {
+  FloorSuiteConfig config =
+      FloorSuiteConfig::standard(args.value("head", ".cache/samples/cranium/cranium.mhd"));
+  RaycastSuiteConfig o;  // the raycast suite's --size, --steps, --datasets, --mappers
+  o.datasets = config.datasets;
+  o.steps = config.steps;
+  o.width = config.width;
+  o.height = config.height;
+  applyOverrides(args, o);
+  config.datasets = o.datasets;
+  config.steps = o.steps;
+  config.width = o.width;
+  config.height = o.height;
+  config.mappers = o.mappers;
+  const auto print = [&](const auto& r) {
+    std::cout << (json ? r.toJson() : r.toText()) << std::endl;
+  };
+  runFloorSuite(config, print, print, print,
+                [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
@@ -368,6 +396,7 @@ int runBench(const std::vector<std::string>& argv) {
   const bool json = args.has("json");
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
+  if (args.value("suite", "") == "floors") return runFloorBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -399,7 +428,8 @@ int runBench(const std::vector<std::string>& argv) {
       }
       config = RaycastSuiteConfig::full(head);
     } else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
+      throw UsageError("unknown suite '" + suite +
+                       "' (known: raycast, quick, 4d, interpolation, floors)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
