@@ -19,6 +19,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOImage ImagingCore
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType)
+# vtk-dicom (on GDCM): DICOM scanning, reading and writing; its config needs VTK found first.
+find_package(DICOM REQUIRED)
 find_package(OpenGL REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(ZLIB REQUIRED)

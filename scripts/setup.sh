@@ -11,7 +11,7 @@ mode=${1:-run}
 build=${CARDIO4D_BUILD_DIR:-$root/build}
 
 packages=(build-essential cmake pkg-config libvtk9-dev libglfw3-dev libimgui-dev libopenexr-dev
-  libusb-1.0-0-dev libgdcm-dev googletest libgtest-dev libbenchmark-dev nlohmann-json3-dev
+  libusb-1.0-0-dev libgdcm-dev libvtk-dicom-dev googletest libgtest-dev libbenchmark-dev nlohmann-json3-dev
   xvfb xauth unzip)
 missing=()
 for p in "${packages[@]}"; do

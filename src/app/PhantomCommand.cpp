@@ -4,11 +4,14 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "ArgParser.h"
 #include "Command.h"
 #include "core/HeartPhantom.h"
+#include "DicomExportArgs.h"
+#include "io/DicomSeriesWriter.h"
 #include "io/SeriesFile.h"
 #include "io/VolumeFile.h"
 
@@ -18,7 +21,7 @@ namespace {
 const char* const kUsage =
     "usage: cardio4d phantom --out DIR [--size N] [--dims XxYxZ] [--spacing AxBxC]\n"
     "                        [--phases N] [--hr BPM] [--ef F] [--noise S] [--seed N]\n"
-    "                        [--format mha|mhd|nrrd|nii|nii.gz] [--json]\n\n"
+    "                        [--format mha|mhd|nrrd|nii|nii.gz|dicom] [DICOM options] [--json]\n\n"
     "Writes the built-in 4D heart phantom to DIR: manifest.json, one volume per phase\n"
     "(phase_00.mha ...) and truth.json (chamber volumes per phase, ejection fraction).\n"
     "  --size N         N^3 voxels over a 200 mm field of view (default 192)\n"
@@ -29,8 +32,10 @@ const char* const kUsage =
     "  --ef F           LV ejection fraction, 0.6 or 60 (default 0.6)\n"
     "  --noise S        Gaussian noise sigma in HU (default 15)\n"
     "  --seed N         noise seed (default 1)\n"
-    "  --format F       phase file format (default mha)\n"
-    "  --json           print the summary as one JSON object\n";
+    "  --format F       phase file format (default mha); dicom writes classic CT slices\n"
+    "                   (DICOM options below) and truth.json instead of the 4D folder\n"
+    "  --json           print the summary as one JSON object\n"
+    "DICOM options (--format dicom):\n";
 
 // The command-line options map one to one onto the `phantom:` keys, so PhantomOptions::parse
 // validates both the same way.
@@ -49,11 +54,14 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 int runPhantom(const std::vector<std::string>& argv) {
-  const ArgParser args(
-      argv, {"out", "size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed", "format"},
-      {"json"});
+  std::set<std::string> valued{"out", "size", "dims",  "spacing", "phases",
+                               "hr",  "ef",   "noise", "seed",    "format"};
+  valued.insert(dicomExportValued().begin(), dicomExportValued().end());
+  std::set<std::string> flags{"json"};
+  flags.insert(dicomExportFlags().begin(), dicomExportFlags().end());
+  const ArgParser args(argv, valued, flags);
   if (args.helpRequested()) {
-    std::cout << kUsage;
+    std::cout << kUsage << kDicomExportUsage;
     return 0;
   }
   if (!args.positionals().empty())
@@ -62,11 +70,16 @@ int runPhantom(const std::vector<std::string>& argv) {
   if (!out || out->empty()) throw UsageError(std::string("--out DIR is required\n") + kUsage);
   if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out))
     throw std::invalid_argument(*out + ": exists and is not a folder");
-  const VolumeFormat format = VolumeFile::parseFormat(args.value("format", "mha"));
+  const bool dicom = args.value("format", "mha") == "dicom";
+  const VolumeFormat format =
+      dicom ? VolumeFormat::MetaImage : VolumeFile::parseFormat(args.value("format", "mha"));
+  const DicomExportOptions dicomOptions = dicomExportOptions(args);
 
   const HeartPhantom phantom(PhantomOptions::parse(phantomSpec(args)));
   const PhaseSeries series = phantom.generate();
-  std::vector<std::string> files = SeriesFile::writeFolder(series, *out, format);
+  std::vector<std::string> files = dicom ? DicomSeriesWriter(dicomOptions).write(series, *out)
+                                         : SeriesFile::writeFolder(series, *out, format);
+  const std::string formatName = dicom ? "dicom" : VolumeFile::extension(format);
   const PhantomTruth truth = phantom.truth();
   const std::string truthPath = (std::filesystem::path(*out) / "truth.json").string();
   writeText(truthPath, truth.toJson());
@@ -79,7 +92,7 @@ int runPhantom(const std::vector<std::string>& argv) {
                         {"phases", series.size()},
                         {"dimensions", g.dimensions},
                         {"spacing_mm", g.spacing},
-                        {"format", VolumeFile::extension(format)},
+                        {"format", formatName},
                         {"heart_rate_bpm", o.heartRateBpm},
                         {"rr_interval_ms", series.rrIntervalMs()},
                         {"ejection_fraction", truth.ejectionFraction},
@@ -91,8 +104,11 @@ int runPhantom(const std::vector<std::string>& argv) {
     std::ostringstream s;
     s << "phantom: " << series.size() << " phases of " << g.describe() << ", HR " << o.heartRateBpm
       << " bpm (R-R " << series.rrIntervalMs() << " ms), EF " << truth.ejectionFraction << " -> "
-      << *out << " (manifest.json, " << series.size() << " x ." << VolumeFile::extension(format)
-      << ", truth.json)";
+      << *out << " (";
+    if (dicom)
+      s << files.size() - 1 << " DICOM files, truth.json)";
+    else
+      s << "manifest.json, " << series.size() << " x ." << formatName << ", truth.json)";
     std::cout << s.str() << "\n";
   }
   return 0;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/HeartPhantom.h"
+#include "io/DicomSeriesReader.h"
 #include "io/SeriesFile.h"
 #include "io/VolumeFile.h"
 
@@ -16,7 +17,24 @@ PhaseSeries loadSeries(const std::string& input) {
   if (input.empty()) throw std::invalid_argument("empty INPUT (a file, a folder or phantom:)");
   if (!std::filesystem::exists(input))
     throw std::invalid_argument(input + ": no such file or folder");
+  if (isDicomInput(input)) {
+    try {
+      return DicomSeriesReader::read(input).series;
+    } catch (const DicomNoImageError& e) {
+      if (!std::filesystem::is_directory(input)) throw;
+      throw std::invalid_argument(std::string(e.what()) + "; nor is it a 4D folder: no " +
+                                  SeriesFile::kManifestName +
+                                  " (one volume file per phase and a "
+                                  "manifest listing them)");
+    }
+  }
   return SeriesFile::read(input);
+}
+
+bool isDicomInput(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path)) return !fs::exists(fs::path(path) / SeriesFile::kManifestName);
+  return fs::is_regular_file(path) && !VolumeFile::hasVolumeExtension(path);
 }
 
 std::vector<std::string> saveSeries(const PhaseSeries& series, const std::string& path,

@@ -1,0 +1,88 @@
+// `cardio4d import DICOM --out DIR [--series UID] [--format F] [--json]`: a scanner's DICOM
+// export (a folder of any depth, or one file) to the 4D folder (manifest.json + one volume per
+// phase) the rest of the program reads, saying what it found and which phase key it used.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "ArgParser.h"
+#include "Command.h"
+#include "io/DicomSeriesReader.h"
+#include "io/SeriesLoader.h"
+
+namespace cardio {
+namespace {
+
+const char* const kUsage =
+    "usage: cardio4d import DICOM --out DIR [--series UID] [--format F] [--json]\n\n"
+    "Reads the DICOM images under DICOM (any sub-folder depth and file names; other files are\n"
+    "ignored and counted), groups them into one 4D stack (phases as one series each or all in\n"
+    "one), and writes DIR: manifest.json and one volume per phase, int16 HU, LPS geometry.\n"
+    "  --series UID  load the stack holding this SeriesInstanceUID (default: the largest)\n"
+    "  --format F    phase file format: mha (default), mhd, nrrd, nii, nii.gz\n"
+    "  --json        print phases, the phase key used, geometry, warnings and file counts as\n"
+    "                one JSON object\n";
+
+nlohmann::json report(const DicomImport& r, const std::string& out) {
+  const VolumeGeometry& g = r.series.geometry();
+  nlohmann::json phases = nlohmann::json::array();
+  for (const DicomPhaseReport& p : r.phases)
+    phases.push_back({{"rr_percent", p.rrPercent},
+                      {"slices", p.slices},
+                      {"series_uids", p.seriesUids},
+                      {"first_file", p.firstFile}});
+  return {{"out", out},
+          {"phase_key", r.key},
+          {"phases", phases},
+          {"rr_interval_ms", r.series.rrIntervalMs()},
+          {"dimensions", g.dimensions},
+          {"spacing_mm", g.spacing},
+          {"origin_mm", g.origin},
+          {"direction", g.direction},
+          {"study_uid", r.studyUid},
+          {"frame_of_reference_uid", r.frameOfReferenceUid},
+          {"transfer_syntax_uid", r.transferSyntaxUid},
+          {"stacks_found", r.stacksFound},
+          {"files", r.files},
+          {"ignored_non_dicom_files", r.nonDicomFiles},
+          {"ignored_dicom_without_image", r.nonImageDicomFiles},
+          {"unreadable_files", r.unreadableFiles},
+          {"warnings", r.warnings}};
+}
+
+void printText(const DicomImport& r, const std::string& out) {
+  std::cout << "import: " << r.series.size() << " phase(s) of " << r.series.geometry().describe()
+            << ", R-R " << r.series.rrIntervalMs() << " ms, phase key " << r.key << " -> " << out
+            << "\n";
+  for (const DicomPhaseReport& p : r.phases)
+    std::cout << "  " << p.rrPercent << " %  " << p.slices << " slices  " << p.firstFile << "\n";
+  std::cout << "  files " << r.files << ", ignored: " << r.nonDicomFiles << " not DICOM, "
+            << r.nonImageDicomFiles << " DICOM without an image\n";
+  for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
+}
+
+int runImport(const std::vector<std::string>& argv) {
+  const ArgParser args(argv, {"out", "series", "format"}, {"json"});
+  if (args.helpRequested()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (args.positionals().size() != 1)
+    throw UsageError(std::string("import takes one DICOM folder or file\n") + kUsage);
+  const auto out = args.value("out");
+  if (!out || out->empty()) throw UsageError(std::string("--out DIR is required\n") + kUsage);
+  DicomImportOptions options;
+  options.seriesUid = args.value("series", "");
+  const DicomImport r = DicomSeriesReader::read(args.positionals().front(), options);
+  saveSeries(r.series, *out, args.value("format", "mha"));
+  if (args.has("json"))
+    std::cout << report(r, *out).dump() << "\n";
+  else
+    printText(r, *out);
+  return 0;
+}
+
+}  // namespace
+
+CARDIO4D_COMMAND("import", "read a DICOM study into a 4D folder", runImport);
+
+}  // namespace cardio

@@ -1,0 +1,114 @@
+#include "io/DicomPixelReader.h"
+
+#include <vtkDICOMReader.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "io/VtkErrorLog.h"
+
+namespace cardio {
+namespace {
+
+// Reads `files` as stored values, one plane per frame, in the order given.
+vtkSmartPointer<vtkImageData> decode(const std::vector<std::string>& files,
+                                     const std::string& what) {
+  vtkNew<vtkStringArray> names;
+  for (const std::string& f : files) names->InsertNextValue(f);
+  vtkNew<vtkDICOMReader> reader;
+  VtkErrorLog errors;
+  errors.watch(reader);
+  reader->SetFileNames(names);
+  reader->SortingOff();
+  reader->AutoRescaleOff();
+  reader->SetMemoryRowOrderToFileNative();
+  reader->Update();
+  errors.throwIfAny(what);
+  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  if (image->GetNumberOfScalarComponents() != 1)
+    throw std::invalid_argument(what + ": not a grayscale image (" +
+                                std::to_string(image->GetNumberOfScalarComponents()) +
+                                " components)");
+  return image;
+}
+
+template <typename T>
+std::size_t rescalePlane(const T* stored, std::size_t count, double slope, double intercept,
+                         int16_t* hu) {
+  std::size_t clamped = 0;
+  for (std::size_t n = 0; n < count; ++n) {
+    double v = std::round(stored[n] * slope + intercept);
+    if (v < -32768.0 || v > 32767.0) {
+      v = v < 0 ? -32768.0 : 32767.0;
+      ++clamped;
+    }
+    hu[n] = static_cast<int16_t>(v);
+  }
+  return clamped;
+}
+
+std::size_t rescale(vtkImageData* image, int plane, const DicomSlice& s, std::size_t count,
+                    int16_t* hu) {
+  const void* p = image->GetScalarPointer(0, 0, plane);
+  switch (image->GetScalarType()) {
+    case VTK_SHORT:
+      return rescalePlane(static_cast<const short*>(p), count, s.rescaleSlope, s.rescaleIntercept,
+                          hu);
+    case VTK_UNSIGNED_SHORT:
+      return rescalePlane(static_cast<const unsigned short*>(p), count, s.rescaleSlope,
+                          s.rescaleIntercept, hu);
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      return rescalePlane(static_cast<const signed char*>(p), count, s.rescaleSlope,
+                          s.rescaleIntercept, hu);
+    case VTK_UNSIGNED_CHAR:
+      return rescalePlane(static_cast<const unsigned char*>(p), count, s.rescaleSlope,
+                          s.rescaleIntercept, hu);
+    case VTK_INT:
+      return rescalePlane(static_cast<const int*>(p), count, s.rescaleSlope, s.rescaleIntercept,
+                          hu);
+    case VTK_UNSIGNED_INT:
+      return rescalePlane(static_cast<const unsigned int*>(p), count, s.rescaleSlope,
+                          s.rescaleIntercept, hu);
+    default:
+      throw std::invalid_argument(s.name() + ": unsupported pixel type " +
+                                  std::string(image->GetScalarTypeAsString()));
+  }
+}
+
+}  // namespace
+
+DicomPixels DicomPixelReader::read(const DicomStack& stack) {
+  const VolumeGeometry& g = stack.geometry;
+  DicomPixels out{Volume(g), 0};
+  const std::size_t plane = static_cast<std::size_t>(g.dimensions[0]) * g.dimensions[1];
+  bool multiFrame = false;
+  for (const DicomSlice* s : stack.slices) multiFrame |= s->frames > 1;
+  if (!multiFrame) {
+    // The usual export: one reader over the phase's files, already in stacking order.
+    std::vector<std::string> files;
+    for (const DicomSlice* s : stack.slices) files.push_back(s->file);
+    const std::string what = files.front() + (files.size() > 1 ? " ... " + files.back() : "");
+    vtkSmartPointer<vtkImageData> image = decode(files, what);
+    for (std::size_t k = 0; k < stack.slices.size(); ++k)
+      out.clampedVoxels += rescale(image, static_cast<int>(k), *stack.slices[k], plane,
+                                   out.volume.data() + k * plane);
+    return out;
+  }
+  // Multi-frame files: each decoded once, its frames placed where the stack puts them.
+  std::map<std::string, vtkSmartPointer<vtkImageData>> decoded;
+  for (std::size_t k = 0; k < stack.slices.size(); ++k) {
+    const DicomSlice& s = *stack.slices[k];
+    auto it = decoded.find(s.file);
+    if (it == decoded.end()) it = decoded.emplace(s.file, decode({s.file}, s.file)).first;
+    out.clampedVoxels += rescale(it->second, s.frame, s, plane, out.volume.data() + k * plane);
+  }
+  return out;
+}
+
+}  // namespace cardio

@@ -1,0 +1,28 @@
+#pragma once
+// One phase's slices as a regular 3D grid in LPS: sorted by position projected on the slice
+// normal (row x column direction; never by InstanceNumber or file name, so head-first and
+// feet-first stacks both come out with k along the normal), origin at the first slice, spacing
+// from PixelSpacing and the median distance between slices. Refuses, naming the files and
+// positions: planes without position/orientation, differing orientation, pixel spacing or matrix
+// within the phase, two slices at one position, a gap or uneven spacing, gantry tilt (slices
+// shifted sideways as the stack advances), with the tilt angle.
+#include <string>
+#include <vector>
+
+#include "core/VolumeGeometry.h"
+#include "io/DicomSlice.h"
+
+namespace cardio {
+
+struct DicomStack {
+  std::vector<const DicomSlice*> slices;  // in k order
+  VolumeGeometry geometry;
+};
+
+class DicomStackGeometry {
+ public:
+  // `what` names the phase in messages ("phase 30 %").
+  static DicomStack build(std::vector<const DicomSlice*> slices, const std::string& what);
+};
+
+}  // namespace cardio
