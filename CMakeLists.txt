@@ -21,6 +21,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionStyle ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType)
 # vtk-dicom (on GDCM): DICOM scanning, reading and writing; its config needs VTK found first.
 find_package(DICOM REQUIRED)
+# GDCM itself only for what vtk-dicom does not expose: its message streams.
+find_package(GDCM REQUIRED)
 find_package(OpenGL REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(ZLIB REQUIRED)

@@ -60,3 +60,12 @@ if [ ! -s "$out/mitdb208/208.csv" ]; then
       awk '{ printf "%.6f,%.3f\n", (NR - 1) / 360.0, ($1 - 1024) / 200.0 }'; } >"$out/mitdb208/208.csv"
   rm -rf "$tmp" "$work/python3-scipy"
 fi
+
+# pydicom/: the DICOM test files of python3-pydicom (CT_small.dcm, MR_small*.dcm in several
+# transfer syntaxes, truncated and bad-VR files, ...), read by tests/io/test_dicom_real_files.cpp.
+if [ ! -s "$out/pydicom/CT_small.dcm" ]; then
+  fetch_deb python3-pydicom
+  mkdir -p "$out/pydicom"
+  cp "$work/python3-pydicom/usr/lib/python3/dist-packages/pydicom/data/test_files/"*.dcm "$out/pydicom/"
+  rm -rf "$work/python3-pydicom"
+fi

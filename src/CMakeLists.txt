@@ -12,8 +12,8 @@ file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(cardio_io STATIC ${IO_SOURCES})
 target_link_libraries(cardio_io PUBLIC cardio_core cardio_ecg
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage OpenEXR::OpenEXR ZLIB::ZLIB
-  ${DICOM_LIBRARIES})
-target_include_directories(cardio_io PRIVATE ${DICOM_INCLUDE_DIRS})
+  ${DICOM_LIBRARIES} gdcmCommon)
+target_include_directories(cardio_io PRIVATE ${DICOM_INCLUDE_DIRS} ${GDCM_INCLUDE_DIRS})
 
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
 add_library(cardio_render STATIC ${RENDER_SOURCES})

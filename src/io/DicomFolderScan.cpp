@@ -1,5 +1,7 @@
 #include "io/DicomFolderScan.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkDICOMDictionary.h>
 #include <vtkDICOMDirectory.h>
 #include <vtkDICOMItem.h>
@@ -134,14 +136,12 @@ DicomSlice readSlice(vtkDICOMMetaData* meta, const std::string& file, int frame,
   return s;
 }
 
-// Native (uncompressed) pixel data must hold every frame; encapsulated data is checked on decode.
-bool pixelDataTruncated(vtkDICOMParser* parser, const DicomSlice& s) {
+// Native (uncompressed) pixel data must end within the file; encapsulated data is checked on
+// decode.
+bool pixelDataTruncated(vtkDICOMParser* parser) {
   const unsigned int vl = parser->GetPixelDataVL();
   if (vl == 0xffffffffu) return false;
-  if (parser->GetFileOffset() + static_cast<vtkTypeInt64>(vl) > parser->GetFileSize()) return true;
-  const double expected = static_cast<double>(s.rows) * s.columns * s.frames * s.samplesPerPixel *
-                          (s.bitsAllocated / 8.0);
-  return vl < expected;
+  return parser->GetFileOffset() + static_cast<vtkTypeInt64>(vl) > parser->GetFileSize();
 }
 
 struct ParsedFile {
@@ -149,23 +149,39 @@ struct ParsedFile {
   std::string error;
 };
 
+// The parser's last error message, taken instead of printed.
+void keepMessage(vtkObject*, unsigned long, void* message, void* text) {
+  std::string m = text ? static_cast<const char*>(text) : "";
+  const auto colon = m.find("): ");
+  if (colon != std::string::npos) m = m.substr(colon + 3);
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  *static_cast<std::string*>(message) = m;
+}
+
 ParsedFile parseFile(const std::string& file) {
   vtkNew<vtkDICOMMetaData> meta;
   vtkNew<vtkDICOMParser> parser;
+  std::string message;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetCallback(keepMessage);
+  onError->SetClientData(&message);
+  parser->AddObserver(vtkCommand::ErrorEvent, onError);
   parser->SetMetaData(meta);
   parser->SetFileName(file.c_str());
   parser->Update();
   ParsedFile out;
-  if (parser->GetErrorCode() != 0) {
-    out.error = file + ": DICOM header cannot be parsed (file truncated or not valid DICOM)";
+  const bool truncatedPixels = message.find("PixelData") != std::string::npos;
+  if (parser->GetErrorCode() != 0 && !truncatedPixels) {
+    out.error = file + ": DICOM header cannot be parsed (" +
+                (message.empty() ? std::string("truncated or not valid DICOM") : message) + ")";
     return out;
   }
   if (!meta->Has(DC::Rows) || !meta->Has(DC::Columns)) return out;
   const int frames = std::max(1, static_cast<int>(meta->Get(DC::NumberOfFrames).AsInt()));
   for (int f = 0; f < frames; ++f) {
     DicomSlice s = readSlice(meta, file, f, frames);
-    s.hasPixelData = parser->GetPixelDataFound();
-    s.pixelDataTruncated = s.hasPixelData && pixelDataTruncated(parser, s);
+    s.hasPixelData = parser->GetPixelDataFound() || truncatedPixels;
+    s.pixelDataTruncated = truncatedPixels || (s.hasPixelData && pixelDataTruncated(parser));
     out.slices.push_back(std::move(s));
   }
   return out;

@@ -1,12 +1,17 @@
 #include "io/DicomPixelReader.h"
 
 #include <vtkDICOMReader.h>
+#include <vtkDICOMUtilities.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 
+#include <gdcmTrace.h>
+
 #include <cmath>
+#include <iostream>
+#include <sstream>
 #include <map>
 #include <stdexcept>
 
@@ -15,20 +20,55 @@
 namespace cardio {
 namespace {
 
+// GDCM prints its warnings and errors on std::cerr: while decoding, warnings are dropped and
+// errors kept for the report.
+class GdcmMessages {
+ public:
+  GdcmMessages() {
+    gdcm::Trace::WarningOff();
+    gdcm::Trace::SetErrorStream(errors_);
+  }
+  ~GdcmMessages() { gdcm::Trace::SetErrorStream(std::cerr); }
+  GdcmMessages(const GdcmMessages&) = delete;
+  GdcmMessages& operator=(const GdcmMessages&) = delete;
+  // "Error: In <file>, line <n>, function <f>\n<message>" -> "<message>; ..."
+  std::string text() const {
+    std::istringstream in(errors_.str());
+    std::string out;
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line.rfind("Error: In ", 0) != 0)
+        out += (out.empty() ? "" : "; ") + line;
+    return out;
+  }
+
+ private:
+  std::ostringstream errors_;
+};
+
+std::string syntaxName(const std::string& uid) {
+  const char* name = vtkDICOMUtilities::GetUIDName(uid.c_str());
+  return name && *name ? std::string(name) + " " + uid : uid;
+}
+
 // Reads `files` as stored values, one plane per frame, in the order given.
-vtkSmartPointer<vtkImageData> decode(const std::vector<std::string>& files,
-                                     const std::string& what) {
+vtkSmartPointer<vtkImageData> decode(const std::vector<std::string>& files, const std::string& what,
+                                     const std::string& transferSyntax) {
   vtkNew<vtkStringArray> names;
   for (const std::string& f : files) names->InsertNextValue(f);
   vtkNew<vtkDICOMReader> reader;
   VtkErrorLog errors;
   errors.watch(reader);
+  const GdcmMessages gdcm;
   reader->SetFileNames(names);
   reader->SortingOff();
   reader->AutoRescaleOff();
   reader->SetMemoryRowOrderToFileNative();
   reader->Update();
   errors.throwIfAny(what);
+  if (reader->GetErrorCode() != 0 || !gdcm.text().empty())
+    throw std::invalid_argument(what + ": pixel data cannot be decoded (transfer syntax " +
+                                syntaxName(transferSyntax) + ")" +
+                                (gdcm.text().empty() ? "" : ": GDCM: " + gdcm.text()));
   vtkSmartPointer<vtkImageData> image = reader->GetOutput();
   if (image->GetNumberOfScalarComponents() != 1)
     throw std::invalid_argument(what + ": not a grayscale image (" +
@@ -94,7 +134,8 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
     std::vector<std::string> files;
     for (const DicomSlice* s : stack.slices) files.push_back(s->file);
     const std::string what = files.front() + (files.size() > 1 ? " ... " + files.back() : "");
-    vtkSmartPointer<vtkImageData> image = decode(files, what);
+    vtkSmartPointer<vtkImageData> image =
+        decode(files, what, stack.slices.front()->transferSyntaxUid);
     for (std::size_t k = 0; k < stack.slices.size(); ++k)
       out.clampedVoxels += rescale(image, static_cast<int>(k), *stack.slices[k], plane,
                                    out.volume.data() + k * plane);
@@ -105,7 +146,8 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
   for (std::size_t k = 0; k < stack.slices.size(); ++k) {
     const DicomSlice& s = *stack.slices[k];
     auto it = decoded.find(s.file);
-    if (it == decoded.end()) it = decoded.emplace(s.file, decode({s.file}, s.file)).first;
+    if (it == decoded.end())
+      it = decoded.emplace(s.file, decode({s.file}, s.file, s.transferSyntaxUid)).first;
     out.clampedVoxels += rescale(it->second, s.frame, s, plane, out.volume.data() + k * plane);
   }
   return out;

@@ -115,7 +115,8 @@ std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const Dic
     try {
       stacks.push_back(DicomStackGeometry::build(slices, percentName(percent)));
     } catch (const std::invalid_argument& e) {
-      if (a.key != "none") throw;
+      if (a.key != "none" || std::string(e.what()).find("duplicate slice") == std::string::npos)
+        throw;
       throw std::invalid_argument(std::string(e.what()) +
                                   "; no phase tag found to tell phases apart (0020,9241, "
                                   "0020,9153, ScanOptions TP<pct>PC, TriggerTime with "
@@ -182,6 +183,7 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   out.transferSyntaxUid = first.transferSyntaxUid;
   auto it = phases.begin();
   for (std::size_t k = 0; k < stacks.size(); ++k, ++it) {
+    if (!stacks[k].warning.empty()) out.warnings.push_back(stacks[k].warning);
     DicomPixels pixels = DicomPixelReader::read(stacks[k]);
     if (pixels.clampedVoxels)
       out.warnings.push_back(percentName(it->first) + ": " + std::to_string(pixels.clampedVoxels) +

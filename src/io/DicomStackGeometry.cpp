@@ -92,11 +92,25 @@ void checkTilt(const std::vector<const DicomSlice*>& s, const Vec3& normal,
   }
 }
 
+DicomStack unplaced(const DicomSlice& s) {
+  DicomStack stack;
+  stack.slices = {&s};
+  stack.geometry.dimensions = {s.columns, s.rows, 1};
+  stack.geometry.spacing = {s.columnSpacing, s.rowSpacing,
+                            s.sliceThickness > 0 ? s.sliceThickness : 1.0};
+  stack.geometry.validate(s.name());
+  stack.warning = s.name() +
+                  ": no ImagePositionPatient/ImageOrientationPatient; placed at the "
+                  "origin with axes along LPS";
+  return stack;
+}
+
 }  // namespace
 
 DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices,
                                      const std::string& what) {
   if (slices.empty()) throw std::invalid_argument(what + ": no slice");
+  if (slices.size() == 1 && !slices.front()->hasPlane) return unplaced(*slices.front());
   checkPlanes(slices, what);
   const DicomSlice& first = *slices.front();
   Vec3 normal = cross(first.rowDirection, first.columnDirection);

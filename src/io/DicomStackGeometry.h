@@ -5,7 +5,8 @@
 // from PixelSpacing and the median distance between slices. Refuses, naming the files and
 // positions: planes without position/orientation, differing orientation, pixel spacing or matrix
 // within the phase, two slices at one position, a gap or uneven spacing, gantry tilt (slices
-// shifted sideways as the stack advances), with the tilt angle.
+// shifted sideways as the stack advances), with the tilt angle. A lone image without a plane
+// (a secondary capture) is placed at the origin, axes along LPS, with a warning.
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace cardio {
 struct DicomStack {
   std::vector<const DicomSlice*> slices;  // in k order
   VolumeGeometry geometry;
+  std::string warning;  // what was assumed, when something was
 };
 
 class DicomStackGeometry {
