@@ -16,7 +16,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -176,7 +176,14 @@ ParsedFile parseFile(const std::string& file) {
                 (message.empty() ? std::string("truncated or not valid DICOM") : message) + ")";
     return out;
   }
-  if (!meta->Has(DC::Rows) || !meta->Has(DC::Columns)) return out;
+  if (!meta->Has(DC::Rows) || !meta->Has(DC::Columns)) {
+    // Reports, plans and DICOMDIRs name their SOP class; a header that names none is damaged.
+    if (!meta->Has(DC::SOPClassUID) && !meta->Has(DC::MediaStorageSOPClassUID))
+      out.error = file +
+                  ": DICOM header cannot be read (no SOP class, no image attributes: "
+                  "damaged?)";
+    return out;
+  }
   const int frames = std::max(1, static_cast<int>(meta->Get(DC::NumberOfFrames).AsInt()));
   for (int f = 0; f < frames; ++f) {
     DicomSlice s = readSlice(meta, file, f, frames);
@@ -223,12 +230,34 @@ std::vector<std::string> dicomFiles(const std::string& path) {
   return files;
 }
 
+// The 128-byte preamble and "DICM" of a Part 10 file.
+bool claimsDicom(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  char magic[4] = {};
+  return in.seekg(128) && in.read(magic, 4) && std::string(magic, 4) == "DICM";
+}
+
+// A file that says it is DICOM but that vtkDICOMDirectory passed over is damaged: refused with
+// the parser's reason rather than counted as foreign.
+void refuseDamaged(const std::vector<std::string>& all, const std::vector<std::string>& dicom) {
+  const std::set<std::string> accepted(dicom.begin(), dicom.end());
+  for (const std::string& f : all)
+    if (!accepted.count(f) && claimsDicom(f)) {
+      const ParsedFile parsed = parseFile(f);
+      throw std::invalid_argument(!parsed.error.empty()
+                                      ? parsed.error
+                                      : f + ": has a DICOM preamble but its header cannot be read");
+    }
+}
+
 }  // namespace
 
 DicomScan DicomFolderScan::scan(const std::string& path) {
   DicomScan scan;
-  scan.files = listFiles(path, scan.unreadableFiles).size();
+  const std::vector<std::string> all = listFiles(path, scan.unreadableFiles);
+  scan.files = all.size();
   const std::vector<std::string> files = dicomFiles(path);
+  refuseDamaged(all, files);
   scan.nonDicomFiles = scan.files - std::min(scan.files, files.size());
   for (ParsedFile& f : parseAll(files)) {
     if (!f.error.empty()) throw std::invalid_argument(f.error);

@@ -1,0 +1,131 @@
+// Damaged or inconsistent DICOM exports made from a good one: each is refused with a message
+// naming the file (or phases) and what is wrong, never a crash or a silently reshaped series.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/DicomSeriesReader.h"
+#include "io/DicomSeriesWriter.h"
+#include "io/SeriesLoader.h"
+#include "support/DicomTestSeries.h"
+#include "support/TempDir.h"
+
+namespace cardio {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Export {
+  TempDir dir{"dicom_bad"};
+  std::vector<std::string> files;  // phase-major, slices in stacking order
+  std::string folder = dir.file("study");
+  Export() { files = DicomSeriesWriter(DicomExportOptions()).write(phantomSeries(), folder); }
+  const std::string& file(int phase, int slice) const { return files[phase * 32 + slice]; }
+};
+
+std::string errorOf(const std::string& path) {
+  try {
+    DicomSeriesReader::read(path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string bytesOf(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const std::string& file, const std::string& bytes) {
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+TEST(DicomBadInput, TruncatedPixelData) {
+  Export e;
+  const std::string victim = e.file(1, 7);
+  const std::string bytes = bytesOf(victim);
+  writeBytes(victim, bytes.substr(0, bytes.size() - 100));
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find(victim), std::string::npos) << m;
+  EXPECT_NE(m.find("truncated"), std::string::npos) << m;
+}
+
+TEST(DicomBadInput, MissingPixelData) {
+  Export e;
+  const std::string victim = e.file(2, 0);
+  const std::string bytes = bytesOf(victim);
+  const auto pixelData = bytes.rfind(std::string("\xe0\x7f\x10\x00", 4));
+  ASSERT_NE(pixelData, std::string::npos);
+  writeBytes(victim, bytes.substr(0, pixelData));
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find(victim + ": no pixel data"), std::string::npos) << m;
+}
+
+TEST(DicomBadInput, DuplicatePositionNamesBothFiles) {
+  Export e;
+  const std::string copy = e.folder + "/series_00/copy_of_slice_5";
+  fs::copy_file(e.file(0, 5), copy);
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find("duplicate slice"), std::string::npos) << m;
+  EXPECT_NE(m.find(copy), std::string::npos) << m;
+  EXPECT_NE(m.find(e.file(0, 5)), std::string::npos) << m;
+}
+
+TEST(DicomBadInput, UnequalPhaseCountsNameThePhases) {
+  Export e;
+  fs::remove(e.file(2, 31));  // the top slice: no gap, one slice fewer
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find("phase 0 % has 32 slices"), std::string::npos) << m;
+  EXPECT_NE(m.find("phase 50 % has 31"), std::string::npos) << m;
+}
+
+TEST(DicomBadInput, MissingSliceIsAGapWithPositions) {
+  Export e;
+  fs::remove(e.file(3, 10));
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find("phase 75 %"), std::string::npos) << m;
+  EXPECT_NE(m.find(e.file(3, 9)), std::string::npos) << m;
+  EXPECT_NE(m.find(e.file(3, 11)), std::string::npos) << m;
+  EXPECT_NE(m.find("missing slice"), std::string::npos) << m;
+}
+
+TEST(DicomBadInput, FolderWithNoImages) {
+  TempDir dir("dicom_bad");
+  fs::create_directories(dir.file("docs/deeper"));
+  std::ofstream(dir.file("docs/readme.txt")) << "hello\n";
+  std::ofstream(dir.file("docs/deeper/IM0001.dcm")) << "not really\n";
+  const std::string m = errorOf(dir.file("docs"));
+  EXPECT_NE(m.find("no DICOM image found (2 file(s): 2 not DICOM"), std::string::npos) << m;
+  // Through loadSeries, a folder without images is also not a 4D folder: both are said.
+  try {
+    loadSeries(dir.file("docs"));
+    ADD_FAILURE() << "loaded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.json"), std::string::npos) << e.what();
+  }
+}
+
+// A file that calls itself DICOM (preamble + "DICM") but whose header is garbage.
+TEST(DicomBadInput, CorruptHeaderNamesTheFile) {
+  Export e;
+  const std::string victim = e.file(0, 3);
+  std::string bytes = bytesOf(victim);
+  for (std::size_t i = 132 + 12; i < 400 && i < bytes.size(); ++i) bytes[i] = '\xff';
+  writeBytes(victim, bytes);
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find(victim), std::string::npos) << m;
+}
+
+TEST(DicomBadInput, UnreadableFilesAreCounted) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root: permissions do not stop reading";
+  Export e;
+  for (const std::string& f : e.files) fs::permissions(f, fs::perms::none);
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find("128 unreadable"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace cardio
