@@ -33,6 +33,7 @@ DicomExportOptions dicomExportOptions(const ArgParser& args) {
   o.perSliceIntercept = args.has("per-slice-intercept");
   o.feetFirst = args.has("feet-first");
   o.seed = static_cast<std::uint32_t>(args.integer("shuffle-seed", 1));
+  o.validate();
   return o;
 }
 

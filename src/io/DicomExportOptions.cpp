@@ -16,6 +16,13 @@ DicomExportOptions DicomExportOptions::forVendor(Vendor vendor) {
   return o;
 }
 
+void DicomExportOptions::validate() const {
+  if (vendor == Vendor::Siemens && layout != Layout::PerPhase)
+    throw std::invalid_argument(
+        "the Siemens style writes one series per phase (--layout per-phase)");
+  if (!phaseTags) throw std::invalid_argument("no DICOM phase tag selected");
+}
+
 DicomExportOptions::Vendor DicomExportOptions::parseVendor(const std::string& word) {
   if (word == "generic") return Vendor::Generic;
   if (word == "siemens") return Vendor::Siemens;

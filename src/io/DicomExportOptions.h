@@ -34,6 +34,8 @@ struct DicomExportOptions {
   static Vendor parseVendor(const std::string& word);
   static Layout parseLayout(const std::string& word);
   static unsigned parsePhaseTags(const std::string& list);
+  // Throws std::invalid_argument when the combination contradicts the vendor style.
+  void validate() const;
 };
 
 }  // namespace cardio

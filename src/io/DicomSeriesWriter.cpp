@@ -253,9 +253,7 @@ class Writer {
 std::vector<std::string> DicomSeriesWriter::write(const PhaseSeries& series,
                                                   const std::string& folder) const {
   if (series.empty()) throw std::invalid_argument(folder + ": no phase to write");
-  if (options_.vendor == Vendor::Siemens && options_.layout != DicomExportOptions::Layout::PerPhase)
-    throw std::invalid_argument(
-        "the Siemens style writes one series per phase (--layout per-phase)");
+  options_.validate();
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (!fs::is_directory(folder))
