@@ -1,6 +1,8 @@
 // `cardio4d import DICOM --out DIR [--series UID] [--format F] [--json]`: a scanner's DICOM
 // export (a folder of any depth, or one file) to the 4D folder (manifest.json + one volume per
 // phase) the rest of the program reads, saying what it found and which phase key it used.
+#include <unistd.h>
+
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -72,6 +74,12 @@ int runImport(const std::vector<std::string>& argv) {
   if (!out || out->empty()) throw UsageError(std::string("--out DIR is required\n") + kUsage);
   DicomImportOptions options;
   options.seriesUid = args.value("series", "");
+  // A progress line on a terminal only: redirected output stays one clean report.
+  if (::isatty(STDERR_FILENO))
+    options.progress = [](const char* stage, std::size_t done, std::size_t total) {
+      std::cerr << "\rimport: " << stage << " " << done << " / " << total
+                << (done == total && std::string(stage) == "pixels" ? "\n" : "   ") << std::flush;
+    };
   const DicomImport r = DicomSeriesReader::read(args.positionals().front(), options);
   saveSeries(r.series, *out, args.value("format", "mha"));
   if (args.has("json"))

@@ -14,8 +14,8 @@ const char* const kUsage =
     "usage: cardio4d info INPUT [--json]\n\n"
     "Prints the dimensions, spacing, origin and direction of INPUT, its phases with their\n"
     "R-R positions, the R-R interval, the HU range per phase and overall, and its memory size.\n"
-    "INPUT is a 4D folder (manifest.json), a .mha/.mhd/.nrrd/.nii/.nii.gz file, or\n"
-    "phantom:[key=value,...].\n"
+    "INPUT is a 4D folder (manifest.json), a .mha/.mhd/.nrrd/.nii/.nii.gz file, a DICOM\n"
+    "folder or file (read as `cardio4d import` does), or phantom:[key=value,...].\n"
     "  --json  print one JSON object\n";
 
 struct SeriesInfo {

@@ -195,17 +195,22 @@ ParsedFile parseFile(const std::string& file) {
 }
 
 // Parses the headers on every core: a 6000-file study is I/O and parsing, no shared state.
-std::vector<ParsedFile> parseAll(const std::vector<std::string>& files) {
+std::vector<ParsedFile> parseAll(const std::vector<std::string>& files,
+                                 const DicomProgress& progress) {
   std::vector<ParsedFile> parsed(files.size());
   std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next++) < files.size();) parsed[i] = parseFile(files[i]);
+  auto work = [&](bool reports) {
+    for (std::size_t i; (i = next++) < files.size();) {
+      parsed[i] = parseFile(files[i]);
+      if (reports && progress && i % 64 == 0) progress("headers", i, files.size());
+    }
   };
   const unsigned workers = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
   std::vector<std::thread> threads;
-  for (unsigned t = 1; t < workers; ++t) threads.emplace_back(work);
-  work();
+  for (unsigned t = 1; t < workers; ++t) threads.emplace_back(work, false);
+  work(true);
   for (std::thread& t : threads) t.join();
+  if (progress) progress("headers", files.size(), files.size());
   return parsed;
 }
 
@@ -252,14 +257,14 @@ void refuseDamaged(const std::vector<std::string>& all, const std::vector<std::s
 
 }  // namespace
 
-DicomScan DicomFolderScan::scan(const std::string& path) {
+DicomScan DicomFolderScan::scan(const std::string& path, const DicomProgress& progress) {
   DicomScan scan;
   const std::vector<std::string> all = listFiles(path, scan.unreadableFiles);
   scan.files = all.size();
   const std::vector<std::string> files = dicomFiles(path);
   refuseDamaged(all, files);
   scan.nonDicomFiles = scan.files - std::min(scan.files, files.size());
-  for (ParsedFile& f : parseAll(files)) {
+  for (ParsedFile& f : parseAll(files, progress)) {
     if (!f.error.empty()) throw std::invalid_argument(f.error);
     if (f.slices.empty()) ++scan.nonImageDicomFiles;
     for (DicomSlice& s : f.slices) scan.slices.push_back(std::move(s));

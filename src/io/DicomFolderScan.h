@@ -4,6 +4,7 @@
 // DicomSlice per image plane, frames of multi-frame files each with their own per-frame
 // functional groups. Files that are not DICOM are counted and ignored.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,14 @@ struct DicomScan {
   std::vector<std::string> unreadableFiles;
 };
 
+// Called from the calling thread as work completes: a stage ("headers", "pixels"), how much of
+// it is done, and its total.
+using DicomProgress = std::function<void(const char* stage, std::size_t done, std::size_t total)>;
+
 class DicomFolderScan {
  public:
   // Throws std::invalid_argument naming the file whose header cannot be parsed.
-  static DicomScan scan(const std::string& path);
+  static DicomScan scan(const std::string& path, const DicomProgress& progress = {});
 };
 
 }  // namespace cardio

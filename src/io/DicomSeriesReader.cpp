@@ -142,7 +142,7 @@ std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const Dic
 }  // namespace
 
 DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOptions& options) {
-  const DicomScan scan = DicomFolderScan::scan(path);
+  const DicomScan scan = DicomFolderScan::scan(path, options.progress);
   DicomImport out;
   out.files = scan.files;
   out.nonDicomFiles = scan.nonDicomFiles;
@@ -184,6 +184,7 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   auto it = phases.begin();
   for (std::size_t k = 0; k < stacks.size(); ++k, ++it) {
     if (!stacks[k].warning.empty()) out.warnings.push_back(stacks[k].warning);
+    if (options.progress) options.progress("pixels", k, stacks.size());
     DicomPixels pixels = DicomPixelReader::read(stacks[k]);
     if (pixels.clampedVoxels)
       out.warnings.push_back(percentName(it->first) + ": " + std::to_string(pixels.clampedVoxels) +
@@ -195,6 +196,7 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
     report.seriesUids.assign(uids.begin(), uids.end());
     out.phases.push_back(std::move(report));
   }
+  if (options.progress) options.progress("pixels", stacks.size(), stacks.size());
   return out;
 }
 

@@ -12,11 +12,13 @@
 #include <vector>
 
 #include "core/PhaseSeries.h"
+#include "io/DicomFolderScan.h"
 
 namespace cardio {
 
 struct DicomImportOptions {
-  std::string seriesUid;  // when set: the stack holding this series, else the largest stack
+  std::string seriesUid;   // when set: the stack holding this series, else the largest stack
+  DicomProgress progress;  // headers, then pixels phase by phase
 };
 
 struct DicomPhaseReport {

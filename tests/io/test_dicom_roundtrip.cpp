@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
+#include <tuple>
 
 #include "io/DicomFolderScan.h"
 #include "io/DicomSeriesReader.h"
@@ -223,6 +225,42 @@ TEST(DicomRoundTrip, HundredPercentRepeatOfZeroIsDropped) {
   EXPECT_EQ(std::memcmp(r.series.phase(0).volume.data(), series.phase(0).volume.data(),
                         series.phase(0).volume.voxelCount() * sizeof(int16_t)),
             0);
+}
+
+}  // namespace
+}  // namespace cardio
+
+namespace cardio {
+namespace {
+
+// Progress reports headers up to the file count, then each phase's pixels, from the caller's
+// thread, never going backwards within a stage.
+TEST(DicomImportProgress, HeadersThenPixelsPhaseByPhase) {
+  TempDir dir("dicom");
+  DicomSeriesWriter(DicomExportOptions()).write(phantomSeries(), dir.file("out"));
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::tuple<std::string, std::size_t, std::size_t>> calls;
+  DicomImportOptions options;
+  options.progress = [&](const char* stage, std::size_t done, std::size_t total) {
+    EXPECT_EQ(std::this_thread::get_id(), caller);
+    calls.emplace_back(stage, done, total);
+  };
+  DicomSeriesReader::read(dir.file("out"), options);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back(), std::make_tuple(std::string("pixels"), std::size_t{4}, std::size_t{4}));
+  std::size_t headersDone = 0, pixelCalls = 0;
+  for (const auto& [stage, done, total] : calls) {
+    if (stage == "headers") {
+      EXPECT_EQ(pixelCalls, 0u) << "headers after pixels";
+      EXPECT_EQ(total, 128u);
+      EXPECT_GE(done, headersDone);
+      headersDone = done;
+    } else {
+      EXPECT_EQ(done, pixelCalls++);
+    }
+  }
+  EXPECT_EQ(headersDone, 128u);
+  EXPECT_EQ(pixelCalls, 5u);
 }
 
 }  // namespace
