@@ -26,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kScanDepth = 64;
+constexpr int kMaxFrames = 65536;  // what a volume axis may hold (VolumeGeometry::validate)
 
 // Regular files under `path` (or `path` itself), with those that cannot be opened set apart.
 std::vector<std::string> listFiles(const std::string& path, std::vector<std::string>& unreadable) {
@@ -138,10 +139,15 @@ DicomSlice readSlice(vtkDICOMMetaData* meta, const std::string& file, int frame,
 
 // Native (uncompressed) pixel data must end within the file; encapsulated data is checked on
 // decode.
-bool pixelDataTruncated(vtkDICOMParser* parser) {
+// Grayscale native data must also hold Rows x Columns x frames pixels (colour data may be
+// subsampled, YBR_FULL_422): a damaged Rows or Columns would otherwise make the decoder read
+// past the element.
+bool pixelDataTruncated(vtkDICOMParser* parser, const DicomSlice& s) {
   const unsigned int vl = parser->GetPixelDataVL();
   if (vl == 0xffffffffu) return false;
-  return parser->GetFileOffset() + static_cast<vtkTypeInt64>(vl) > parser->GetFileSize();
+  if (parser->GetFileOffset() + static_cast<vtkTypeInt64>(vl) > parser->GetFileSize()) return true;
+  const double image = static_cast<double>(s.rows) * s.columns * s.frames * (s.bitsAllocated / 8.0);
+  return s.samplesPerPixel == 1 && vl < image;
 }
 
 struct ParsedFile {
@@ -185,10 +191,14 @@ ParsedFile parseFile(const std::string& file) {
     return out;
   }
   const int frames = std::max(1, static_cast<int>(meta->Get(DC::NumberOfFrames).AsInt()));
+  if (frames > kMaxFrames) {
+    out.error = file + ": NumberOfFrames " + std::to_string(frames) + " is not plausible";
+    return out;
+  }
   for (int f = 0; f < frames; ++f) {
     DicomSlice s = readSlice(meta, file, f, frames);
     s.hasPixelData = parser->GetPixelDataFound() || truncatedPixels;
-    s.pixelDataTruncated = truncatedPixels || (s.hasPixelData && pixelDataTruncated(parser));
+    s.pixelDataTruncated = truncatedPixels || (s.hasPixelData && pixelDataTruncated(parser, s));
     out.slices.push_back(std::move(s));
   }
   return out;
@@ -223,6 +233,9 @@ std::vector<std::string> dicomFiles(const std::string& path) {
     names->InsertNextValue(path);
     directory->SetInputFileNames(names);
   }
+  // Files it cannot parse are reported by refuseDamaged() with the parser's reason instead.
+  vtkNew<vtkCallbackCommand> quiet;
+  directory->AddObserver(vtkCommand::ErrorEvent, quiet);
   directory->SetScanDepth(kScanDepth);
   directory->IgnoreDicomdirOn();
   directory->RequirePixelDataOff();
