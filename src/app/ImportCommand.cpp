@@ -15,11 +15,14 @@ namespace cardio {
 namespace {
 
 const char* const kUsage =
-    "usage: cardio4d import DICOM --out DIR [--series UID] [--format F] [--json]\n\n"
+    "usage: cardio4d import DICOM --out DIR [--series UID] [--resample-gaps] [--format F]\n"
+    "                       [--json]\n\n"
     "Reads the DICOM images under DICOM (any sub-folder depth and file names; other files are\n"
     "ignored and counted), groups them into one 4D stack (phases as one series each or all in\n"
     "one), and writes DIR: manifest.json and one volume per phase, int16 HU, LPS geometry.\n"
     "  --series UID  load the stack holding this SeriesInstanceUID (default: the largest)\n"
+    "  --resample-gaps  resample uneven slice spacing (a missing slice, a gap) to the median\n"
+    "                spacing with a warning, instead of refusing the study\n"
     "  --format F    phase file format: mha (default), mhd, nrrd, nii, nii.gz\n"
     "  --json        print phases, the phase key used, geometry, warnings and file counts as\n"
     "                one JSON object\n";
@@ -63,7 +66,7 @@ void printText(const DicomImport& r, const std::string& out) {
 }
 
 int runImport(const std::vector<std::string>& argv) {
-  const ArgParser args(argv, {"out", "series", "format"}, {"json"});
+  const ArgParser args(argv, {"out", "series", "format"}, {"json", "resample-gaps"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -74,6 +77,7 @@ int runImport(const std::vector<std::string>& argv) {
   if (!out || out->empty()) throw UsageError(std::string("--out DIR is required\n") + kUsage);
   DicomImportOptions options;
   options.seriesUid = args.value("series", "");
+  options.resampleGaps = args.has("resample-gaps");
   // A progress line on a terminal only: redirected output stays one clean report.
   if (::isatty(STDERR_FILENO))
     options.progress = [](const char* stage, std::size_t done, std::size_t total) {

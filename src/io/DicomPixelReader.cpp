@@ -9,6 +9,7 @@
 
 #include <gdcmTrace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -121,10 +122,31 @@ std::size_t rescale(vtkImageData* image, int plane, const DicomSlice& s, std::si
   }
 }
 
+// The planes of a stack with gaps, linearly interpolated onto the stack's regular spacing.
+Volume resampleAlongNormal(const Volume& source, const DicomStack& stack) {
+  Volume out(stack.geometry);
+  const std::vector<double>& offsets = stack.sourceOffsets;
+  const std::size_t plane =
+      static_cast<std::size_t>(source.dimensions()[0]) * source.dimensions()[1];
+  std::size_t i = 0;
+  for (int k = 0; k < stack.geometry.dimensions[2]; ++k) {
+    const double z = std::min(k * stack.geometry.spacing[2], offsets.back());
+    while (i + 2 < offsets.size() && offsets[i + 1] < z) ++i;
+    const double w = std::clamp((z - offsets[i]) / (offsets[i + 1] - offsets[i]), 0.0, 1.0);
+    const int16_t* a = source.data() + i * plane;
+    const int16_t* b = a + plane;
+    int16_t* o = out.data() + static_cast<std::size_t>(k) * plane;
+    for (std::size_t n = 0; n < plane; ++n)
+      o[n] = static_cast<int16_t>(std::lround((1.0 - w) * a[n] + w * b[n]));
+  }
+  return out;
+}
+
 }  // namespace
 
 DicomPixels DicomPixelReader::read(const DicomStack& stack) {
-  const VolumeGeometry& g = stack.geometry;
+  VolumeGeometry g = stack.geometry;
+  g.dimensions[2] = static_cast<int>(stack.slices.size());
   DicomPixels out{Volume(g), 0};
   const std::size_t plane = static_cast<std::size_t>(g.dimensions[0]) * g.dimensions[1];
   bool multiFrame = false;
@@ -139,6 +161,7 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
     for (std::size_t k = 0; k < stack.slices.size(); ++k)
       out.clampedVoxels += rescale(image, static_cast<int>(k), *stack.slices[k], plane,
                                    out.volume.data() + k * plane);
+    if (!stack.sourceOffsets.empty()) out.volume = resampleAlongNormal(out.volume, stack);
     return out;
   }
   // Multi-frame files: each decoded once, its frames placed where the stack puts them.
@@ -150,6 +173,7 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
       it = decoded.emplace(s.file, decode({s.file}, s.file, s.transferSyntaxUid)).first;
     out.clampedVoxels += rescale(it->second, s.frame, s, plane, out.volume.data() + k * plane);
   }
+  if (!stack.sourceOffsets.empty()) out.volume = resampleAlongNormal(out.volume, stack);
   return out;
 }
 

@@ -109,11 +109,11 @@ std::string geometryDifference(const VolumeGeometry& a, const VolumeGeometry& b)
 }
 
 std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const DicomSlice*>>& phases,
-                                    const DicomPhaseAssignment& a) {
+                                    const DicomPhaseAssignment& a, bool resampleGaps) {
   std::vector<DicomStack> stacks;
   for (const auto& [percent, slices] : phases) {
     try {
-      stacks.push_back(DicomStackGeometry::build(slices, percentName(percent)));
+      stacks.push_back(DicomStackGeometry::build(slices, percentName(percent), resampleGaps));
     } catch (const std::invalid_argument& e) {
       if (a.key != "none" || std::string(e.what()).find("duplicate slice") == std::string::npos)
         throw;
@@ -126,11 +126,11 @@ std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const Dic
   const double first = phases.begin()->first;
   auto it = phases.begin();
   for (std::size_t k = 0; k < stacks.size(); ++k, ++it) {
-    if (stacks[k].slices.size() != stacks[0].slices.size())
+    if (stacks[k].geometry.dimensions[2] != stacks[0].geometry.dimensions[2])
       throw std::invalid_argument("phases differ: " + percentName(first) + " has " +
-                                  std::to_string(stacks[0].slices.size()) + " slices, " +
+                                  std::to_string(stacks[0].geometry.dimensions[2]) + " slices, " +
                                   percentName(it->first) + " has " +
-                                  std::to_string(stacks[k].slices.size()));
+                                  std::to_string(stacks[k].geometry.dimensions[2]));
     if (!stacks[k].geometry.sameAs(stacks[0].geometry, 1e-3))
       throw std::invalid_argument("phases differ: " + percentName(first) + " and " +
                                   percentName(it->first) + " have different " +
@@ -169,7 +169,7 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   out.key = assignment.key;
   out.warnings.insert(out.warnings.end(), assignment.warnings.begin(), assignment.warnings.end());
   const auto phases = splitPhases(chosen, assignment, out.warnings);
-  const std::vector<DicomStack> stacks = buildStacks(phases, assignment);
+  const std::vector<DicomStack> stacks = buildStacks(phases, assignment, options.resampleGaps);
 
   double rr = PhaseSeries().rrIntervalMs();
   if (assignment.rrIntervalMs)

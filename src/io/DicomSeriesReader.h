@@ -17,8 +17,9 @@
 namespace cardio {
 
 struct DicomImportOptions {
-  std::string seriesUid;   // when set: the stack holding this series, else the largest stack
-  DicomProgress progress;  // headers, then pixels phase by phase
+  std::string seriesUid;      // when set: the stack holding this series, else the largest stack
+  bool resampleGaps = false;  // uneven slice spacing resampled (with a warning), not refused
+  DicomProgress progress;     // headers, then pixels phase by phase
 };
 
 struct DicomPhaseReport {

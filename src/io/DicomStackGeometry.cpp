@@ -60,21 +60,21 @@ double medianStep(const std::vector<double>& d) {
   return steps[steps.size() / 2];
 }
 
-void checkSpacing(const std::vector<const DicomSlice*>& s, const std::vector<double>& d,
-                  double step, const std::string& what) {
+// Empty when the spacing is even; else what is uneven, for the refusal or the warning.
+std::string checkSpacing(const std::vector<const DicomSlice*>& s, const std::vector<double>& d,
+                         double step, const std::string& what) {
+  std::ostringstream m;
   for (std::size_t i = 1; i < d.size(); ++i) {
     if (d[i] - d[i - 1] < kPositionTolerance)
       throw std::invalid_argument(what + ": " + s[i - 1]->name() + " and " + s[i]->name() +
                                   " are both at position " + text(s[i]->position) +
                                   " (duplicate slice)");
-    if (std::abs(d[i] - d[i - 1] - step) > kSpacingTolerance * step) {
-      std::ostringstream m;
+    if (std::abs(d[i] - d[i - 1] - step) > kSpacingTolerance * step && m.tellp() == 0)
       m << what << ": uneven slice spacing, " << d[i] - d[i - 1] << " mm between "
         << s[i - 1]->name() << " at " << d[i - 1] << " mm and " << s[i]->name() << " at " << d[i]
         << " mm along the normal (elsewhere " << step << " mm): a missing slice or a gap";
-      throw std::invalid_argument(m.str());
-    }
   }
+  return m.str();
 }
 
 // The stack must advance along the normal: a sideways drift is a tilted gantry.
@@ -107,8 +107,8 @@ DicomStack unplaced(const DicomSlice& s) {
 
 }  // namespace
 
-DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices,
-                                     const std::string& what) {
+DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices, const std::string& what,
+                                     bool resampleGaps) {
   if (slices.empty()) throw std::invalid_argument(what + ": no slice");
   if (slices.size() == 1 && !slices.front()->hasPlane) return unplaced(*slices.front());
   checkPlanes(slices, what);
@@ -132,8 +132,18 @@ DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices,
   double step = first.sliceThickness > 0 ? first.sliceThickness : 1.0;
   if (slices.size() > 1) {
     step = medianStep(d);
-    checkSpacing(slices, d, step, what);
+    const std::string uneven = checkSpacing(slices, d, step, what);
     checkTilt(slices, normal, what);
+    if (!uneven.empty() && !resampleGaps)
+      throw std::invalid_argument(uneven + " (cardio4d import --resample-gaps resamples it to the median spacing)");
+    if (!uneven.empty()) {
+      // Planes at the median step from the first to the last position.
+      g.dimensions[2] = static_cast<int>(std::lround((d.back() - d.front()) / step)) + 1;
+      for (double p : d) stack.sourceOffsets.push_back(p - d.front());
+      std::ostringstream w;
+      w << uneven << "; resampled to " << g.dimensions[2] << " slices " << step << " mm apart";
+      stack.warning = w.str();
+    }
   }
   g.spacing = {first.columnSpacing, first.rowSpacing, step};
   g.origin = slices.front()->position;

@@ -4,7 +4,8 @@
 // feet-first stacks both come out with k along the normal), origin at the first slice, spacing
 // from PixelSpacing and the median distance between slices. Refuses, naming the files and
 // positions: planes without position/orientation, differing orientation, pixel spacing or matrix
-// within the phase, two slices at one position, a gap or uneven spacing, gantry tilt (slices
+// within the phase, two slices at one position, a gap or uneven spacing (unless asked to
+// resample it to the median spacing), gantry tilt (slices
 // shifted sideways as the stack advances), with the tilt angle. A lone image without a plane
 // (a secondary capture) is placed at the origin, axes along LPS, with a warning.
 #include <string>
@@ -18,13 +19,18 @@ namespace cardio {
 struct DicomStack {
   std::vector<const DicomSlice*> slices;  // in k order
   VolumeGeometry geometry;
-  std::string warning;  // what was assumed, when something was
+  std::string warning;  // what was assumed or resampled, when something was
+  // Resampled stacks only: each slice's distance from the first along the normal (mm); the
+  // geometry then holds planes at the median spacing over the same extent.
+  std::vector<double> sourceOffsets;
 };
 
 class DicomStackGeometry {
  public:
-  // `what` names the phase in messages ("phase 30 %").
-  static DicomStack build(std::vector<const DicomSlice*> slices, const std::string& what);
+  // `what` names the phase in messages ("phase 30 %"). With `resampleGaps`, uneven spacing (a
+  // missing slice, a gap) is accepted with a warning and the stack marked for resampling.
+  static DicomStack build(std::vector<const DicomSlice*> slices, const std::string& what,
+                          bool resampleGaps = false);
 };
 
 }  // namespace cardio

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -125,6 +126,39 @@ TEST(DicomBadInput, UnreadableFilesAreCounted) {
   for (const std::string& f : e.files) fs::permissions(f, fs::perms::none);
   const std::string m = errorOf(e.folder);
   EXPECT_NE(m.find("128 unreadable"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace cardio
+
+namespace cardio {
+namespace {
+
+// Asked to, a missing slice is interpolated from its neighbours onto the median spacing: the
+// other slices come back exact, the missing one is their rounded mean, with a warning.
+TEST(DicomGapResampling, MissingSliceIsInterpolated) {
+  Export e;
+  fs::remove(e.file(3, 10));
+  DicomImportOptions options;
+  options.resampleGaps = true;
+  const DicomImport r = DicomSeriesReader::read(e.folder, options);
+  ASSERT_EQ(r.series.size(), 4u);
+  const PhaseSeries truth = phantomSeries();
+  EXPECT_TRUE(r.series.geometry().sameAs(truth.geometry(), 1e-6));
+  const Volume &got = r.series.phase(3).volume, &want = truth.phase(3).volume;
+  std::size_t wrong = 0;
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const int expected =
+            k == 10 ? static_cast<int>(std::lround((want.at(i, j, 9) + want.at(i, j, 11)) / 2.0))
+                    : want.at(i, j, k);
+        wrong += got.at(i, j, k) != expected;
+      }
+  EXPECT_EQ(wrong, 0u);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("resampled to 32 slices"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("phase 75 %"), std::string::npos) << r.warnings[0];
 }
 
 }  // namespace
