@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
-#include <regex>
+#include <cctype>
 
 namespace cardio {
 namespace {
@@ -69,10 +69,22 @@ std::vector<double> snapToGrid(std::vector<double> percent, int images) {
 }  // namespace
 
 std::optional<double> DicomPhaseKey::scanOptionsPercent(const std::string& scanOptions) {
-  static const std::regex tp("TP([0-9]+(\\.[0-9]+)?)PC");
-  std::smatch m;
-  if (!std::regex_search(scanOptions, m, tp)) return std::nullopt;
-  return std::stod(m[1]);
+  // "TP" digits ["." digits] "PC", anywhere in the value (ScanOptions is multi-valued).
+  for (std::size_t at = scanOptions.find("TP"); at != std::string::npos;
+       at = scanOptions.find("TP", at + 1)) {
+    std::size_t end = at + 2;
+    auto digits = [&] {
+      const std::size_t from = end;
+      while (end < scanOptions.size() && std::isdigit(static_cast<unsigned char>(scanOptions[end])))
+        ++end;
+      return end > from;
+    };
+    if (!digits()) continue;
+    if (end < scanOptions.size() && scanOptions[end] == '.' && (++end, !digits())) continue;
+    if (scanOptions.compare(end, 2, "PC") == 0)
+      return std::stod(scanOptions.substr(at + 2, end - at - 2));
+  }
+  return std::nullopt;
 }
 
 DicomPhaseAssignment DicomPhaseKey::assign(const std::vector<DicomSlice>& slices) {

@@ -23,6 +23,8 @@ TEST(DicomPhaseKey, ScanOptionsPercent) {
   EXPECT_EQ(DicomPhaseKey::scanOptionsPercent("TP0PC"), 0.0);
   EXPECT_FALSE(DicomPhaseKey::scanOptionsPercent("HELICAL"));
   EXPECT_FALSE(DicomPhaseKey::scanOptionsPercent("TPPC"));
+  EXPECT_FALSE(DicomPhaseKey::scanOptionsPercent("TP12.PC"));
+  EXPECT_EQ(DicomPhaseKey::scanOptionsPercent("TPX\\TP40PC"), 40.0);
 }
 
 TEST(DicomPhaseKey, NominalPercentageWinsOverEveryOtherKey) {
