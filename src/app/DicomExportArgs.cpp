@@ -12,10 +12,12 @@ const char* const kDicomExportUsage =
     "  --phase-tags LIST   override the phase tags: percent,trigger,scan-options,temporal\n"
     "  --per-slice-intercept  RescaleIntercept changing from slice to slice\n"
     "  --feet-first        PatientPosition FFS, instance numbers from the last slice\n"
+    "  --gantry-tilt DEG   slices shifted as a tilted gantry writes them (GantryDetectorTilt)\n"
     "  --shuffle-seed N    seed of the GE style's shuffles and names (default 1)\n";
 
 const std::set<std::string>& dicomExportValued() {
-  static const std::set<std::string> v{"vendor", "layout", "phase-tags", "shuffle-seed"};
+  static const std::set<std::string> v{"vendor", "layout", "phase-tags", "shuffle-seed",
+                                       "gantry-tilt"};
   return v;
 }
 
@@ -33,6 +35,7 @@ DicomExportOptions dicomExportOptions(const ArgParser& args) {
   o.perSliceIntercept = args.has("per-slice-intercept");
   o.feetFirst = args.has("feet-first");
   o.seed = static_cast<std::uint32_t>(args.integer("shuffle-seed", 1));
+  o.gantryTiltDegrees = args.number("gantry-tilt", 0.0);
   o.validate();
   return o;
 }

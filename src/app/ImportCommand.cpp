@@ -15,14 +15,16 @@ namespace cardio {
 namespace {
 
 const char* const kUsage =
-    "usage: cardio4d import DICOM --out DIR [--series UID] [--resample-gaps] [--format F]\n"
-    "                       [--json]\n\n"
+    "usage: cardio4d import DICOM --out DIR [--series UID] [--resample-gaps] [--rectify-tilt]\n"
+    "                       [--format F] [--json]\n\n"
     "Reads the DICOM images under DICOM (any sub-folder depth and file names; other files are\n"
     "ignored and counted), groups them into one 4D stack (phases as one series each or all in\n"
     "one), and writes DIR: manifest.json and one volume per phase, int16 HU, LPS geometry.\n"
     "  --series UID  load the stack holding this SeriesInstanceUID (default: the largest)\n"
     "  --resample-gaps  resample uneven slice spacing (a missing slice, a gap) to the median\n"
     "                spacing with a warning, instead of refusing the study\n"
+    "  --rectify-tilt   resample a gantry-tilted stack onto planes along the slice normal\n"
+    "                (vtkDICOMCTRectifier) with a warning, instead of refusing the study\n"
     "  --format F    phase file format: mha (default), mhd, nrrd, nii, nii.gz\n"
     "  --json        print phases, the phase key used, geometry, warnings and file counts as\n"
     "                one JSON object\n";
@@ -66,7 +68,8 @@ void printText(const DicomImport& r, const std::string& out) {
 }
 
 int runImport(const std::vector<std::string>& argv) {
-  const ArgParser args(argv, {"out", "series", "format"}, {"json", "resample-gaps"});
+  const ArgParser args(argv, {"out", "series", "format"},
+                       {"json", "resample-gaps", "rectify-tilt"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -78,6 +81,7 @@ int runImport(const std::vector<std::string>& argv) {
   DicomImportOptions options;
   options.seriesUid = args.value("series", "");
   options.resampleGaps = args.has("resample-gaps");
+  options.rectifyTilt = args.has("rectify-tilt");
   // A progress line on a terminal only: redirected output stays one clean report.
   if (::isatty(STDERR_FILENO))
     options.progress = [](const char* stage, std::size_t done, std::size_t total) {

@@ -1,5 +1,6 @@
 #include "io/DicomExportOptions.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,6 +22,8 @@ void DicomExportOptions::validate() const {
     throw std::invalid_argument(
         "the Siemens style writes one series per phase (--layout per-phase)");
   if (!phaseTags) throw std::invalid_argument("no DICOM phase tag selected");
+  if (!(std::abs(gantryTiltDegrees) < 45))
+    throw std::invalid_argument("gantry tilt must be within -45..45 degrees");
 }
 
 DicomExportOptions::Vendor DicomExportOptions::parseVendor(const std::string& word) {

@@ -26,6 +26,9 @@ struct DicomExportOptions {
   bool perSliceIntercept = false;  // RescaleIntercept changes from slice to slice
   bool feetFirst = false;          // PatientPosition FFS, instance numbers run from the last slice
   std::uint32_t seed = 1;          // shuffles and random names (GE style)
+  // A tilted gantry: each slice shifted by tan(tilt) x spacing along the column direction as
+  // the stack advances (GantryDetectorTilt 0018,1120), the planes' orientation unchanged.
+  double gantryTiltDegrees = 0.0;
 
   // The vendor's layout, phase tags and habits; the caller may override them afterwards.
   static DicomExportOptions forVendor(Vendor vendor);

@@ -1,6 +1,8 @@
 #include "io/DicomPixelReader.h"
 
+#include <vtkDICOMCTRectifier.h>
 #include <vtkDICOMReader.h>
+#include <vtkMatrix4x4.h>
 #include <vtkDICOMUtilities.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -11,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <map>
@@ -142,6 +145,45 @@ Volume resampleAlongNormal(const Volume& source, const DicomStack& stack) {
   return out;
 }
 
+// A tilted stack (planes sheared along the stacking direction) resampled by vtk-dicom's
+// rectifier onto planes perpendicular to the normal; the geometry is the rectifier's.
+Volume rectify(const Volume& source, const DicomStack& stack) {
+  const VolumeGeometry& g = stack.geometry;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(g.dimensions[0], g.dimensions[1], source.dimensions()[2]);
+  image->SetSpacing(g.spacing[0], g.spacing[1], g.spacing[2]);
+  image->AllocateScalars(VTK_SHORT, 1);
+  std::memcpy(image->GetScalarPointer(), source.data(), source.voxelCount() * sizeof(int16_t));
+  vtkNew<vtkMatrix4x4> volumeMatrix;
+  for (int r = 0; r < 3; ++r) {
+    volumeMatrix->SetElement(r, 0, g.direction[r][0]);
+    volumeMatrix->SetElement(r, 1, g.direction[r][1]);
+    volumeMatrix->SetElement(r, 2, stack.stackAxis[r]);
+    volumeMatrix->SetElement(r, 3, g.origin[r]);
+  }
+  vtkNew<vtkDICOMCTRectifier> rectifier;
+  VtkErrorLog errors;
+  errors.watch(rectifier);
+  rectifier->SetInputData(image);
+  rectifier->SetVolumeMatrix(volumeMatrix);
+  rectifier->Update();
+  errors.throwIfAny(stack.slices.front()->file);
+  vtkImageData* out = rectifier->GetOutput();
+  vtkMatrix4x4* m = rectifier->GetRectifiedMatrix();
+  VolumeGeometry rg;
+  out->GetDimensions(rg.dimensions.data());
+  out->GetSpacing(rg.spacing.data());
+  double local[4] = {out->GetOrigin()[0], out->GetOrigin()[1], out->GetOrigin()[2], 1.0}, world[4];
+  m->MultiplyPoint(local, world);
+  for (int r = 0; r < 3; ++r) {
+    rg.origin[r] = world[r];
+    for (int c = 0; c < 3; ++c) rg.direction[r][c] = m->GetElement(r, c);
+  }
+  Volume v(rg);
+  std::memcpy(v.data(), out->GetScalarPointer(), v.voxelCount() * sizeof(int16_t));
+  return v;
+}
+
 }  // namespace
 
 DicomPixels DicomPixelReader::read(const DicomStack& stack) {
@@ -162,6 +204,7 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
       out.clampedVoxels += rescale(image, static_cast<int>(k), *stack.slices[k], plane,
                                    out.volume.data() + k * plane);
     if (!stack.sourceOffsets.empty()) out.volume = resampleAlongNormal(out.volume, stack);
+    if (stack.tiltDegrees > 0) out.volume = rectify(out.volume, stack);
     return out;
   }
   // Multi-frame files: each decoded once, its frames placed where the stack puts them.
@@ -174,6 +217,7 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
     out.clampedVoxels += rescale(it->second, s.frame, s, plane, out.volume.data() + k * plane);
   }
   if (!stack.sourceOffsets.empty()) out.volume = resampleAlongNormal(out.volume, stack);
+  if (stack.tiltDegrees > 0) out.volume = rectify(out.volume, stack);
   return out;
 }
 

@@ -109,11 +109,12 @@ std::string geometryDifference(const VolumeGeometry& a, const VolumeGeometry& b)
 }
 
 std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const DicomSlice*>>& phases,
-                                    const DicomPhaseAssignment& a, bool resampleGaps) {
+                                    const DicomPhaseAssignment& a, const DicomImportOptions& o) {
   std::vector<DicomStack> stacks;
   for (const auto& [percent, slices] : phases) {
     try {
-      stacks.push_back(DicomStackGeometry::build(slices, percentName(percent), resampleGaps));
+      stacks.push_back(
+          DicomStackGeometry::build(slices, percentName(percent), o.resampleGaps, o.rectifyTilt));
     } catch (const std::invalid_argument& e) {
       if (a.key != "none" || std::string(e.what()).find("duplicate slice") == std::string::npos)
         throw;
@@ -169,7 +170,7 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   out.key = assignment.key;
   out.warnings.insert(out.warnings.end(), assignment.warnings.begin(), assignment.warnings.end());
   const auto phases = splitPhases(chosen, assignment, out.warnings);
-  const std::vector<DicomStack> stacks = buildStacks(phases, assignment, options.resampleGaps);
+  const std::vector<DicomStack> stacks = buildStacks(phases, assignment, options);
 
   double rr = PhaseSeries().rrIntervalMs();
   if (assignment.rrIntervalMs)

@@ -19,6 +19,7 @@ namespace cardio {
 struct DicomImportOptions {
   std::string seriesUid;      // when set: the stack holding this series, else the largest stack
   bool resampleGaps = false;  // uneven slice spacing resampled (with a warning), not refused
+  bool rectifyTilt = false;   // gantry-tilted stacks rectified (with a warning), not refused
   DicomProgress progress;     // headers, then pixels phase by phase
 };
 

@@ -24,6 +24,7 @@ namespace cardio {
 namespace {
 
 namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
 using Vendor = DicomExportOptions::Vendor;
 
 std::string newUid(vtkDICOMTag tag) { return vtkDICOMUIDGenerator::GetDefault()->GenerateUID(tag); }
@@ -172,6 +173,7 @@ class Writer {
     m->Set(DC::ConvolutionKernel, std::string(o_.vendor == Vendor::Siemens ? "B26f" : "STANDARD"));
     m->Set(DC::PatientPosition, std::string(o_.feetFirst ? "FFS" : "HFS"));
     m->Set(DC::ImageType, std::string("ORIGINAL\\PRIMARY\\AXIAL"));
+    if (o_.gantryTiltDegrees != 0) m->Set(DC::GantryDetectorTilt, o_.gantryTiltDegrees);
     setPhaseTags(m, phase);
     return m;
   }
@@ -205,7 +207,9 @@ class Writer {
   // Columns: row direction, column direction, slice normal; translation: the slice's position.
   vtkNew<vtkMatrix4x4> patientMatrix(int z) const {
     const VolumeGeometry& g = series_.geometry();
-    const Vec3 position = g.voxelToWorld({0.0, 0.0, static_cast<double>(z)});
+    Vec3 position = g.voxelToWorld({0.0, 0.0, static_cast<double>(z)});
+    const double shift = z * g.spacing[2] * std::tan(o_.gantryTiltDegrees * kPi / 180.0);
+    for (int r = 0; r < 3; ++r) position[r] += shift * g.direction[r][1];
     const Mat3& d = g.direction;
     const Vec3 normal{d[1][0] * d[2][1] - d[2][0] * d[1][1], d[2][0] * d[0][1] - d[0][0] * d[2][1],
                       d[0][0] * d[1][1] - d[1][0] * d[0][1]};

@@ -77,19 +77,21 @@ std::string checkSpacing(const std::vector<const DicomSlice*>& s, const std::vec
   return m.str();
 }
 
-// The stack must advance along the normal: a sideways drift is a tilted gantry.
-void checkTilt(const std::vector<const DicomSlice*>& s, const Vec3& normal,
-               const std::string& what) {
+// The stack must advance along the normal: a sideways drift is a tilted gantry. Returns the
+// tilt in degrees (0 when within tolerance); refuses it unless `rectify`.
+double checkTilt(const std::vector<const DicomSlice*>& s, const Vec3& normal,
+                 const std::string& what, bool rectify) {
   const Vec3 advance = minus(s.back()->position, s.front()->position);
   const double along = dot(advance, normal);
   const Vec3 sideways = minus(advance, {along * normal[0], along * normal[1], along * normal[2]});
   const double angle = std::atan2(norm(sideways), std::abs(along)) * 180.0 / kPi;
-  if (angle > kTiltToleranceDeg) {
-    std::ostringstream m;
-    m << what << ": gantry tilt of " << angle << " degrees (slices " << s.front()->name() << " to "
-      << s.back()->name() << " advance off their normal); tilted stacks are not resampled";
-    throw std::invalid_argument(m.str());
-  }
+  if (angle <= kTiltToleranceDeg) return 0.0;
+  std::ostringstream m;
+  m << what << ": gantry tilt of " << angle << " degrees (slices " << s.front()->name() << " to "
+    << s.back()->name() << " advance off their normal)";
+  if (!rectify)
+    throw std::invalid_argument(m.str() + " (cardio4d import --rectify-tilt resamples it)");
+  return angle;
 }
 
 DicomStack unplaced(const DicomSlice& s) {
@@ -108,7 +110,7 @@ DicomStack unplaced(const DicomSlice& s) {
 }  // namespace
 
 DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices, const std::string& what,
-                                     bool resampleGaps) {
+                                     bool resampleGaps, bool rectifyTilt) {
   if (slices.empty()) throw std::invalid_argument(what + ": no slice");
   if (slices.size() == 1 && !slices.front()->hasPlane) return unplaced(*slices.front());
   checkPlanes(slices, what);
@@ -133,9 +135,20 @@ DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices, cons
   if (slices.size() > 1) {
     step = medianStep(d);
     const std::string uneven = checkSpacing(slices, d, step, what);
-    checkTilt(slices, normal, what);
+    stack.tiltDegrees = checkTilt(slices, normal, what, rectifyTilt);
+    if (stack.tiltDegrees > 0 && !uneven.empty())
+      throw std::invalid_argument(uneven + ", and the gantry is tilted: not resampled");
+    if (stack.tiltDegrees > 0) {
+      const Vec3 advance = minus(slices.back()->position, slices.front()->position);
+      for (int i = 0; i < 3; ++i) stack.stackAxis[i] = advance[i] / (d.back() - d.front());
+      std::ostringstream w;
+      w << what << ": gantry tilt of " << stack.tiltDegrees
+        << " degrees, resampled onto a grid along the slice normal (vtkDICOMCTRectifier)";
+      stack.warning = w.str();
+    }
     if (!uneven.empty() && !resampleGaps)
-      throw std::invalid_argument(uneven + " (cardio4d import --resample-gaps resamples it to the median spacing)");
+      throw std::invalid_argument(
+          uneven + " (cardio4d import --resample-gaps resamples it to the median spacing)");
     if (!uneven.empty()) {
       // Planes at the median step from the first to the last position.
       g.dimensions[2] = static_cast<int>(std::lround((d.back() - d.front()) / step)) + 1;

@@ -163,3 +163,63 @@ TEST(DicomGapResampling, MissingSliceIsInterpolated) {
 
 }  // namespace
 }  // namespace cardio
+
+namespace cardio {
+namespace {
+
+// A tilted gantry's stack of a linear HU ramp (a function of patient position only): refused
+// with the angle by default; rectified on request onto planes along the normal, where interior
+// voxels (3 source voxels from any edge: the rectifier's windowed-sinc kernel) hold the ramp at
+// their own patient position.
+TEST(DicomGantryTilt, RefusedWithTheAngleOrRectified) {
+  TempDir dir("dicom_tilt");
+  const double tilt = 12.0, tanTilt = std::tan(tilt * 3.14159265358979323846 / 180.0);
+  VolumeGeometry g = phantomSeries(1).geometry();  // 32^3, 6.25 mm, axial
+  auto ramp = [](const Vec3& p) { return 2.0 * p[0] - 3.0 * p[1] + 1.5 * p[2]; };
+  Volume sheared(g);
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) {
+        Vec3 p = g.voxelToWorld({double(i), double(j), double(k)});
+        p[1] += k * g.spacing[2] * tanTilt;  // the slice's shift along its column direction
+        sheared.at(i, j, k) = static_cast<int16_t>(std::lround(ramp(p)));
+      }
+  PhaseSeries series;
+  series.add(std::move(sheared), 0.0);
+  DicomExportOptions o;
+  o.gantryTiltDegrees = tilt;
+  DicomSeriesWriter(o).write(series, dir.file("tilted"));
+
+  const std::string m = errorOf(dir.file("tilted"));
+  EXPECT_NE(m.find("gantry tilt of 12 degrees"), std::string::npos) << m;
+
+  DicomImportOptions rectify;
+  rectify.rectifyTilt = true;
+  const DicomImport r = DicomSeriesReader::read(dir.file("tilted"), rectify);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("gantry tilt of 12 degrees"), std::string::npos) << r.warnings[0];
+  const Volume& v = r.series.phase(0).volume;
+  const VolumeGeometry& rg = v.geometry();
+  EXPECT_NEAR(rg.direction[2][2], 1.0, 1e-9);  // planes now perpendicular to the stack
+  EXPECT_NEAR(rg.spacing[2], g.spacing[2], 1e-9);
+  std::size_t interior = 0;
+  double worst = 0;
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const Vec3 p = rg.voxelToWorld({double(i), double(j), double(k)});
+        const double ks = (p[2] - g.origin[2]) / g.spacing[2];
+        const double js = (p[1] - g.origin[1] - ks * g.spacing[2] * tanTilt) / g.spacing[1];
+        const double is = (p[0] - g.origin[0]) / g.spacing[0];
+        if (std::min({is, js, ks}) < 3 || std::max({is, js, ks}) > 28) continue;
+        ++interior;
+        worst = std::max(worst, std::abs(v.at(i, j, k) - ramp(p)));
+      }
+  EXPECT_GT(interior, 32u * 32u * 32u / 3);
+  // Rounding to int16 before and after (0.5 HU each) plus the windowed sinc's overshoot on the
+  // rounded input; a voxel's worth of misplacement would be >= 9 HU on this ramp.
+  EXPECT_LE(worst, 1.5) << "over " << interior << " interior voxels";
+}
+
+}  // namespace
+}  // namespace cardio
