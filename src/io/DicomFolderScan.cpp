@@ -121,6 +121,13 @@ DicomSlice readSlice(vtkDICOMMetaData* meta, const std::string& file, int frame,
   s.transferSyntaxUid = h.text(DC::TransferSyntaxUID);
   s.seriesDescription = h.text(DC::SeriesDescription);
   s.kernel = h.text(DC::ConvolutionKernel);
+  s.patientName = h.text(DC::PatientName);
+  s.patientId = h.text(DC::PatientID);
+  s.studyId = h.text(DC::StudyID);
+  s.studyDate = h.text(DC::StudyDate);
+  s.studyTime = h.text(DC::StudyTime);
+  s.studyDescription = h.text(DC::StudyDescription);
+  s.accession = h.text(DC::AccessionNumber);
   s.seriesNumber = static_cast<int>(h.number(DC::SeriesNumber, 0));
   s.instanceNumber = static_cast<int>(h.number(DC::InstanceNumber, 0));
   s.sliceThickness = h.number(DC::SliceThickness, 0.0);

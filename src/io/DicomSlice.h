@@ -14,6 +14,7 @@ struct DicomSlice {
   int frames = 1;  // NumberOfFrames of the file
   std::string studyUid, seriesUid, frameOfReferenceUid, sopClassUid, transferSyntaxUid;
   std::string seriesDescription, kernel;
+  std::string patientName, patientId, studyId, studyDate, studyTime, studyDescription, accession;
   int seriesNumber = 0, instanceNumber = 0;
   double sliceThickness = 0.0;
 

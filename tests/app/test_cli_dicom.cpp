@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/ImageFile.h"
 #include "support/TempDir.h"
 
 namespace {
@@ -88,6 +89,34 @@ TEST(CliDicom, ExportGeStyleReadsBackThroughInfo) {
   const json j = json::parse(info.out);
   EXPECT_EQ(j["phases"], 3);
   EXPECT_EQ(j["dimensions"], json::array({16, 16, 16}));
+}
+
+TEST(CliDicom, RenderedImageFiledAsSecondaryCaptureInTheStudy) {
+  TempDir dir("cli_dicom");
+  const std::string dicom = dir.file("study");
+  ASSERT_EQ(cardio4d("export phantom:size=16,phases=2 --dicom '" + dicom + "'", dir).status, 0);
+  cardio::RgbaImage image(6, 4);
+  image.fill(0.2f, 0.4f, 0.6f, 1.0f);
+  cardio::writeImage(image, dir.file("frame.png"));
+  const CliRun sc =
+      cardio4d("export '" + dir.file("frame.png") + "' --secondary-capture --dicom '" + dicom +
+                   "/capture.dcm' --study '" + dicom + "' --json",
+               dir);
+  ASSERT_EQ(sc.status, 0) << sc.err;
+  const json s = json::parse(sc.out);
+  const CliRun imported =
+      cardio4d("import '" + dicom + "' --out '" + dir.file("o") + "' --json", dir);
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  const json j = json::parse(imported.out);
+  EXPECT_EQ(j["study_uid"], s["study_uid"]);
+  EXPECT_EQ(j["stacks_found"], 2);
+  EXPECT_EQ(j["phases"].size(), 2u);
+
+  const CliRun noImage = cardio4d("export '" + dir.file("none.png") +
+                                      "' --secondary-capture --dicom '" + dir.file("x.dcm") + "'",
+                                  dir);
+  EXPECT_EQ(noImage.status, 2);
+  EXPECT_NE(noImage.err.find("none.png"), std::string::npos) << noImage.err;
 }
 
 TEST(CliDicom, BadInputExitsTwoWithTheReason) {
