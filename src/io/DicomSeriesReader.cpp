@@ -48,6 +48,37 @@ void checkPixels(const std::vector<const DicomSlice*>& slices) {
   }
 }
 
+// What makes two planes' stack keys differ, for messages.
+std::string keyDifference(const DicomSlice& a, const DicomSlice& b) {
+  if (a.studyUid != b.studyUid) return "StudyInstanceUID";
+  if (a.frameOfReferenceUid != b.frameOfReferenceUid) return "FrameOfReferenceUID";
+  if (a.rows != b.rows || a.columns != b.columns) return "matrix (Rows/Columns)";
+  if (a.kernel != b.kernel) return "ConvolutionKernel";
+  if (std::abs(a.sliceThickness - b.sliceThickness) > 1e-3) return "SliceThickness";
+  if (std::abs(a.rowSpacing - b.rowSpacing) > 1e-4 ||
+      std::abs(a.columnSpacing - b.columnSpacing) > 1e-4)
+    return "PixelSpacing";
+  return "ImageOrientationPatient";
+}
+
+// One series split over two stacks: its planes disagree in orientation, spacing or matrix, which
+// no scanner's 4D export does (localizers and other reconstructions come as their own series).
+void refuseSplitSeries(const std::map<std::string, std::vector<const DicomSlice*>>& stacks,
+                       const std::vector<const DicomSlice*>& chosen) {
+  std::map<std::string, const DicomSlice*> chosenSeries;
+  for (const DicomSlice* s : chosen) chosenSeries.emplace(s->seriesUid, s);
+  for (const auto& [key, slices] : stacks) {
+    if (&slices == &chosen) continue;
+    for (const DicomSlice* s : slices) {
+      const auto it = chosenSeries.find(s->seriesUid);
+      if (it == chosenSeries.end()) continue;
+      throw std::invalid_argument("series " + s->seriesUid +
+                                  " is not one stack: " + keyDifference(*it->second, *s) +
+                                  " differs between " + it->second->name() + " and " + s->name());
+    }
+  }
+}
+
 std::vector<const DicomSlice*> chooseStack(const DicomScan& scan, const DicomImportOptions& o,
                                            const std::string& path, DicomImport& out) {
   std::map<std::string, std::vector<const DicomSlice*>> stacks;
@@ -63,6 +94,7 @@ std::vector<const DicomSlice*> chooseStack(const DicomScan& scan, const DicomImp
   }
   if (!chosen)
     throw std::invalid_argument(path + ": no series " + o.seriesUid + " among the images found");
+  refuseSplitSeries(stacks, *chosen);
   for (const auto& [key, slices] : stacks)
     if (&slices != chosen)
       out.warnings.push_back("also found, not loaded: " + std::to_string(slices.size()) +

@@ -223,3 +223,26 @@ TEST(DicomGantryTilt, RefusedWithTheAngleOrRectified) {
 
 }  // namespace
 }  // namespace cardio
+
+namespace cardio {
+namespace {
+
+// One slice of a phase's series turned on its side (ImageOrientationPatient rewritten in place):
+// the series is refused naming the odd file and an ordinary one, and what differs.
+TEST(DicomBadInput, InconsistentOrientationWithinAPhase) {
+  Export e;
+  const std::string victim = e.file(1, 12);
+  std::string bytes = bytesOf(victim);
+  const std::string axial = "1\\0\\0\\0\\1\\0", coronal = "1\\0\\0\\0\\0\\1";
+  const auto at = bytes.find(axial);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, axial.size(), coronal);
+  writeBytes(victim, bytes);
+  const std::string m = errorOf(e.folder);
+  EXPECT_NE(m.find("ImageOrientationPatient differs"), std::string::npos) << m;
+  EXPECT_NE(m.find(victim), std::string::npos) << m;
+  EXPECT_NE(m.find("/series_01/"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace cardio
