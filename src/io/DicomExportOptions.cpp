@@ -51,9 +51,11 @@ unsigned DicomExportOptions::parsePhaseTags(const std::string& list) {
       tags |= kScanOptions;
     else if (word == "temporal")
       tags |= kTemporalPosition;
+    else if (word == "trigger-delay")
+      tags |= kTriggerDelay;
     else
       throw std::invalid_argument("unknown DICOM phase tag '" + word +
-                                  "' (percent, trigger, scan-options, temporal)");
+                                  "' (percent, trigger, scan-options, temporal, trigger-delay)");
   }
   if (!tags) throw std::invalid_argument("no DICOM phase tag given");
   return tags;

@@ -18,6 +18,9 @@ struct DicomExportOptions {
     kTriggerTime = 1u << 1,        // TriggerTime (0018,1060) + CardiacNumberOfImages (0018,1090)
     kScanOptions = 1u << 2,        // ScanOptions (0018,0022) "TP<pct>PC" (Siemens)
     kTemporalPosition = 1u << 3,   // TemporalPositionIdentifier (0020,0100) + count (0020,0105)
+    // A Cardiac Synchronization Sequence (0018,9118) item: NominalCardiacTriggerDelayTime
+    // (0020,9153) and RRIntervalTimeNominal (0020,9251), as Enhanced CT carries per frame.
+    kTriggerDelay = 1u << 4,
   };
 
   Layout layout = Layout::PerPhase;
@@ -33,7 +36,7 @@ struct DicomExportOptions {
   // The vendor's layout, phase tags and habits; the caller may override them afterwards.
   static DicomExportOptions forVendor(Vendor vendor);
   // "generic", "siemens", "ge"; "per-phase", "single"; a comma list of "percent", "trigger",
-  // "scan-options", "temporal". Throw std::invalid_argument naming the bad word.
+  // "scan-options", "temporal", "trigger-delay". Throw std::invalid_argument naming the bad word.
   static Vendor parseVendor(const std::string& word);
   static Layout parseLayout(const std::string& word);
   static unsigned parsePhaseTags(const std::string& list);

@@ -2,6 +2,7 @@
 
 #include <vtkDICOMDictionary.h>
 #include <vtkDICOMMetaData.h>
+#include <vtkDICOMTagPath.h>
 #include <vtkDICOMUIDGenerator.h>
 #include <vtkDICOMWriter.h>
 #include <vtkImageData.h>
@@ -143,6 +144,12 @@ class Writer {
     if (o_.phaseTags & DicomExportOptions::kTemporalPosition) {
       m->Set(DC::TemporalPositionIdentifier, static_cast<int>(phase) + 1);
       m->Set(DC::NumberOfTemporalPositions, count);
+    }
+    if (o_.phaseTags & DicomExportOptions::kTriggerDelay) {
+      m->Set(vtkDICOMTagPath(DC::CardiacSynchronizationSequence, 0,
+                             DC::NominalCardiacTriggerDelayTime),
+             percent / 100.0 * rr);
+      m->Set(vtkDICOMTagPath(DC::CardiacSynchronizationSequence, 0, DC::RRIntervalTimeNominal), rr);
     }
     m->Set(DC::NominalInterval, static_cast<int>(std::lround(rr)));
     m->Set(DC::HeartRate, static_cast<int>(std::lround(60000.0 / rr)));

@@ -87,6 +87,9 @@ std::vector<RoundTripCase> roundTripCases() {
               o.phaseTags = Options::kTriggerTime;
             }),
        "TriggerTime", 1},
+      {"TriggerDelaySequenceOnly",
+       with(generic, [](Options& o) { o.phaseTags = Options::kTriggerDelay; }),
+       "NominalCardiacTriggerDelayTime", 4},
       {"TemporalPositionOnly",
        with(generic, [](Options& o) { o.phaseTags = Options::kTemporalPosition; }),
        "TemporalPositionIdentifier", 4},
