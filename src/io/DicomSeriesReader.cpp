@@ -172,25 +172,58 @@ std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const Dic
   return stacks;
 }
 
+// The folder holds no image: what it holds instead.
+DicomNoImageError noImage(const std::string& path, const DicomScan& scan) {
+  std::ostringstream m;
+  m << path << ": no DICOM image found (" << scan.files << " file(s): " << scan.nonDicomFiles
+    << " not DICOM, " << scan.nonImageDicomFiles << " DICOM without an image";
+  if (!scan.unreadableFiles.empty())
+    m << ", " << scan.unreadableFiles.size() << " unreadable, e.g. "
+      << scan.unreadableFiles.front();
+  m << ")";
+  return DicomNoImageError(m.str());
+}
+
+double rrIntervalOf(const DicomPhaseAssignment& a, std::size_t phases, DicomImport& out) {
+  const double fallback = PhaseSeries().rrIntervalMs();
+  if (!a.rrIntervalMs && phases > 1)
+    out.warnings.push_back("no R-R interval in the files: " + std::to_string(fallback) +
+                           " ms assumed");
+  return a.rrIntervalMs.value_or(fallback);
+}
+
+// Decodes phase after phase into out.series, reporting each.
+void readPhases(const std::map<double, std::vector<const DicomSlice*>>& phases,
+                const std::vector<DicomStack>& stacks, const DicomProgress& progress,
+                DicomImport& out) {
+  auto it = phases.begin();
+  for (std::size_t k = 0; k < stacks.size(); ++k, ++it) {
+    if (!stacks[k].warning.empty()) out.warnings.push_back(stacks[k].warning);
+    if (progress) progress("pixels", k, stacks.size());
+    DicomPixels pixels = DicomPixelReader::read(stacks[k]);
+    if (pixels.clampedVoxels)
+      out.warnings.push_back(percentName(it->first) + ": " + std::to_string(pixels.clampedVoxels) +
+                             " voxel(s) outside the int16 HU range, clamped");
+    out.series.add(std::move(pixels.volume), it->first, percentName(it->first));
+    DicomPhaseReport report{it->first, stacks[k].slices.size(), {}, stacks[k].slices.front()->file};
+    std::set<std::string> uids;
+    for (const DicomSlice* s : stacks[k].slices) uids.insert(s->seriesUid);
+    report.seriesUids.assign(uids.begin(), uids.end());
+    out.phases.push_back(std::move(report));
+  }
+  if (progress) progress("pixels", stacks.size(), stacks.size());
+}
+
 }  // namespace
 
 DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOptions& options) {
   const DicomScan scan = DicomFolderScan::scan(path, options.progress);
+  if (scan.slices.empty()) throw noImage(path, scan);
   DicomImport out;
   out.files = scan.files;
   out.nonDicomFiles = scan.nonDicomFiles;
   out.nonImageDicomFiles = scan.nonImageDicomFiles;
   out.unreadableFiles = scan.unreadableFiles.size();
-  if (scan.slices.empty()) {
-    std::ostringstream m;
-    m << path << ": no DICOM image found (" << scan.files << " file(s): " << scan.nonDicomFiles
-      << " not DICOM, " << scan.nonImageDicomFiles << " DICOM without an image";
-    if (!scan.unreadableFiles.empty())
-      m << ", " << scan.unreadableFiles.size() << " unreadable, e.g. "
-        << scan.unreadableFiles.front();
-    m << ")";
-    throw DicomNoImageError(m.str());
-  }
   if (!scan.unreadableFiles.empty())
     out.warnings.push_back(std::to_string(scan.unreadableFiles.size()) +
                            " file(s) could not be opened, e.g. " + scan.unreadableFiles.front());
@@ -203,33 +236,11 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   out.warnings.insert(out.warnings.end(), assignment.warnings.begin(), assignment.warnings.end());
   const auto phases = splitPhases(chosen, assignment, out.warnings);
   const std::vector<DicomStack> stacks = buildStacks(phases, assignment, options);
-
-  double rr = PhaseSeries().rrIntervalMs();
-  if (assignment.rrIntervalMs)
-    rr = *assignment.rrIntervalMs;
-  else if (stacks.size() > 1)
-    out.warnings.push_back("no R-R interval in the files: " + std::to_string(rr) + " ms assumed");
-  out.series = PhaseSeries(rr);
-  const DicomSlice& first = *chosen.front();
-  out.studyUid = first.studyUid;
-  out.frameOfReferenceUid = first.frameOfReferenceUid;
-  out.transferSyntaxUid = first.transferSyntaxUid;
-  auto it = phases.begin();
-  for (std::size_t k = 0; k < stacks.size(); ++k, ++it) {
-    if (!stacks[k].warning.empty()) out.warnings.push_back(stacks[k].warning);
-    if (options.progress) options.progress("pixels", k, stacks.size());
-    DicomPixels pixels = DicomPixelReader::read(stacks[k]);
-    if (pixels.clampedVoxels)
-      out.warnings.push_back(percentName(it->first) + ": " + std::to_string(pixels.clampedVoxels) +
-                             " voxel(s) outside the int16 HU range, clamped");
-    out.series.add(std::move(pixels.volume), it->first, percentName(it->first));
-    DicomPhaseReport report{it->first, stacks[k].slices.size(), {}, stacks[k].slices.front()->file};
-    std::set<std::string> uids;
-    for (const DicomSlice* s : stacks[k].slices) uids.insert(s->seriesUid);
-    report.seriesUids.assign(uids.begin(), uids.end());
-    out.phases.push_back(std::move(report));
-  }
-  if (options.progress) options.progress("pixels", stacks.size(), stacks.size());
+  out.series = PhaseSeries(rrIntervalOf(assignment, stacks.size(), out));
+  out.studyUid = chosen.front()->studyUid;
+  out.frameOfReferenceUid = chosen.front()->frameOfReferenceUid;
+  out.transferSyntaxUid = chosen.front()->transferSyntaxUid;
+  readPhases(phases, stacks, options.progress, out);
   return out;
 }
 
