@@ -12,6 +12,7 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -54,9 +55,11 @@ std::string syntaxName(const std::string& uid) {
   return name && *name ? std::string(name) + " " + uid : uid;
 }
 
-// Reads `files` as stored values, one plane per frame, in the order given.
+// Reads `files` as stored values, one plane per frame, in the order given; `expected` is what
+// the headers promise (columns, rows, planes).
 vtkSmartPointer<vtkImageData> decode(const std::vector<std::string>& files, const std::string& what,
-                                     const std::string& transferSyntax) {
+                                     const std::string& transferSyntax,
+                                     const std::array<int, 3>& expected) {
   vtkNew<vtkStringArray> names;
   for (const std::string& f : files) names->InsertNextValue(f);
   vtkNew<vtkDICOMReader> reader;
@@ -74,6 +77,12 @@ vtkSmartPointer<vtkImageData> decode(const std::vector<std::string>& files, cons
                                 syntaxName(transferSyntax) + ")" +
                                 (gdcm.text().empty() ? "" : ": GDCM: " + gdcm.text()));
   vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  const int* d = image->GetDimensions();
+  if (d[0] != expected[0] || d[1] != expected[1] || d[2] < expected[2])
+    throw std::invalid_argument(
+        what + ": decoded " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+        std::to_string(d[2]) + " pixels where the headers say " + std::to_string(expected[0]) +
+        "x" + std::to_string(expected[1]) + "x" + std::to_string(expected[2]));
   if (image->GetNumberOfScalarComponents() != 1)
     throw std::invalid_argument(what + ": not a grayscale image (" +
                                 std::to_string(image->GetNumberOfScalarComponents()) +
@@ -199,7 +208,8 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
     for (const DicomSlice* s : stack.slices) files.push_back(s->file);
     const std::string what = files.front() + (files.size() > 1 ? " ... " + files.back() : "");
     vtkSmartPointer<vtkImageData> image =
-        decode(files, what, stack.slices.front()->transferSyntaxUid);
+        decode(files, what, stack.slices.front()->transferSyntaxUid,
+               {g.dimensions[0], g.dimensions[1], static_cast<int>(files.size())});
     for (std::size_t k = 0; k < stack.slices.size(); ++k)
       out.clampedVoxels += rescale(image, static_cast<int>(k), *stack.slices[k], plane,
                                    out.volume.data() + k * plane);
@@ -213,7 +223,10 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
     const DicomSlice& s = *stack.slices[k];
     auto it = decoded.find(s.file);
     if (it == decoded.end())
-      it = decoded.emplace(s.file, decode({s.file}, s.file, s.transferSyntaxUid)).first;
+      it = decoded
+               .emplace(s.file, decode({s.file}, s.file, s.transferSyntaxUid,
+                                       {g.dimensions[0], g.dimensions[1], s.frames}))
+               .first;
     out.clampedVoxels += rescale(it->second, s.frame, s, plane, out.volume.data() + k * plane);
   }
   if (!stack.sourceOffsets.empty()) out.volume = resampleAlongNormal(out.volume, stack);
