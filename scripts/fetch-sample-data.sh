@@ -107,3 +107,15 @@ if [ ! -s "$out/nibabel/resampled_anat_moved.nii" ]; then
   mv "$out/nibabel/resampled_anat_moved.nii.tmp" "$out/nibabel/resampled_anat_moved.nii"
   rm -rf "$work/python3-nibabel"
 fi
+
+# pydicom/: the DICOM test files of python3-pydicom (CT_small.dcm, MR_small*.dcm in several
+# transfer syntaxes, truncated and bad-VR files, ...), read by tests/io/test_dicom_real_files.cpp.
+if [ ! -s "$out/pydicom/CT_small.dcm" ]; then
+  ct=usr/lib/python3/dist-packages/pydicom/data/test_files/CT_small.dcm
+  dcm=$(dirname "$ct")
+  fetch_deb python3-pydicom
+  check_sample python3-pydicom "$ct"
+  mkdir -p "$out/pydicom"
+  cp "$work/python3-pydicom/$dcm/"*.dcm "$out/pydicom/"
+  rm -rf "$work/python3-pydicom"
+fi
