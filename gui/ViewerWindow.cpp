@@ -17,7 +17,9 @@
 #include <iostream>
 #include <thread>
 
+#include "ecg/LiveGating.h"
 #include "render/CardiacScene.h"
+#include "render/GatedDisplay.h"
 
 namespace cardio {
 namespace {
@@ -48,11 +50,20 @@ GLFWwindow* createWindow(const ViewerWindowOptions& options, bool stereo) {
 ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& options)
     : scene_(scene),
       exitAfterFrames_(options.exitAfterFrames),
+      exitAfterSeconds_(options.exitAfterSeconds),
+      gating_(options.gating),
       clock_(phasePercents(scene), 60000.0 / scene.rrIntervalMs(), CineClock::Clock::now()),
       camera_(scene.renderer()) {
   openWindow(options);
   bridgeVtk();
   initImGui();
+  if (gating_) {
+    gatedDisplay_ = std::make_unique<GatedDisplay>(scene_, *gating_);
+    gatedDisplay_->calibrate(renderWindow_);
+    const StepCalibration& c = gatedDisplay_->calibration();
+    std::cout << "gating: step calibration from " << c.frames << " frames: " << 1000 * c.perFrameS
+              << " ms + " << 1000 * c.perStepS << " ms / step\n";
+  }
 }
 
 ViewerWindow::~ViewerWindow() {
@@ -246,7 +257,22 @@ void ViewerWindow::reportHeartFootprint() {
             << " pixels in the heart's footprint\n";
 }
 
+void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
+  panel_.draw(clock_, scene_, fps, now);
+  if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
+  if (gating_ && !clock_.paused()) {
+    drawGatedFrame(last);
+    return;
+  }
   // Interpolated: the continuous cardiac time (paper 3.7); else the clock's phase.
   if (scene_.temporalInterpolation())
     scene_.showCardiacTime(clock_.cardiacFraction(now));
@@ -259,29 +285,77 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   renderWindow_->Render();
   reportFallback(scene_.fallBackOnFrameError());
   if (last) reportHeartFootprint();
-
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-  const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
-  panel_.draw(clock_, scene_, fps, now);
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
+  if (gating_) gating_->poll(nowS);  // paused: the strip chart goes on
+  drawOverlay(now, nowS);
   glfwSwapBuffers(window_);
+  if (gating_) reportGating(last);
+}
+
+void ViewerWindow::drawGatedFrame(bool last) {
+  const auto now = CineClock::Clock::now();
+  const double startS = std::chrono::duration<double>(now.time_since_epoch()).count();
+  GateFrame frame = gatedDisplay_->begin(startS);
+  // The cine clock shows what the gating shows (main panel's phase and HR; pausing freezes it).
+  const double rrS = gating_->intervalS();
+  clock_ = CineClock(phasePercents(scene_), 60 / rrS,
+                     now - std::chrono::duration_cast<CineClock::Clock::duration>(
+                               std::chrono::duration<double>(frame.shown.fraction * rrS)));
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  const int* size = renderWindow_->GetSize();
+  if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
+  renderWindow_->Render();
+  renderWindow_->WaitForCompletion();  // glFinish: the render time, not the time to queue it
+  const double renderedS = EcgSource::nowS();
+  reportFallback(scene_.fallBackOnFrameError());
+  if (last) reportHeartFootprint();
+  drawOverlay(now, startS);
+  glfwSwapBuffers(window_);
+  renderWindow_->WaitForCompletion();  // on screen (as far as the GL can tell)
+  gatedDisplay_->end(frame, renderedS, EcgSource::nowS());
+  reportGating(last);
+}
+
+void ViewerWindow::reportGating(bool last) {
+  const int gated = gating_->gated() ? 1 : 0;
+  if (gated != reportedGated_) {
+    reportedGated_ = gated;
+    if (gated)
+      std::cout << "gating: gated (" << gating_->heartRateBpm() << " bpm)\n";
+    else
+      std::cout << "gating: free-running at " << gating_->heartRateBpm()
+                << " bpm: " << gating_->freeRunReason() << "\n";
+  }
+  if (!last) return;
+  const LiveGatingOptions& o = gating_->options();
+  std::cout << "gating: summary mode="
+            << (o.clock.mode == GatingMode::Delayed ? "delayed" : "predictive")
+            << " detector=" << o.detector << " source_state=" << toString(gating_->source().state())
+            << " beats=" << gating_->beats() << " mean_hr_bpm=" << gating_->meanHeartRateBpm()
+            << " frames_gated=" << gating_->framesGated()
+            << " frames_free=" << gating_->framesFree() << " fallbacks=" << gating_->fallbacks()
+            << " resumes=" << gating_->resumes()
+            << " latency_ms=" << 1000 * gatedDisplay_->latencyS()
+            << " step=" << gatedDisplay_->setting().step << "\n";
 }
 
 int ViewerWindow::run() {
-  auto last = CineClock::Clock::now();
+  const auto begin = CineClock::Clock::now();
+  auto last = begin;
   for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {
     if (exitAfterFrames_ > 0 && frame >= exitAfterFrames_) break;
     glfwPollEvents();
     const auto now = CineClock::Clock::now();
+    const bool timeUp = exitAfterSeconds_ > 0 &&
+                        std::chrono::duration<double>(now - begin).count() >= exitAfterSeconds_;
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
     // Exponential smoothing over roughly the last ten frames.
     smoothedFrameSeconds_ =
         smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
-    drawFrame(now, exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_);
+    drawFrame(now, timeUp || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
+    if (timeUp) break;
   }
   return 0;
 }

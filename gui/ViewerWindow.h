@@ -6,10 +6,12 @@
 // interpolation (the continuous cardiac time instead of the phase index).
 #include <vtkSmartPointer.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "CameraControl.h"
+#include "EcgPanel.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
 
@@ -19,6 +21,8 @@ class vtkGenericOpenGLRenderWindow;
 namespace cardio {
 
 class CardiacScene;
+class GatedDisplay;
+class LiveGating;
 
 struct ViewerWindowOptions {
   int width = 1200;
@@ -26,6 +30,11 @@ struct ViewerWindowOptions {
   std::string title = "cardio4d";
   bool quadBufferStereo = false;  // ask for a GLFW_STEREO visual (shutter glasses)
   int exitAfterFrames = 0;        // > 0: close after that many frames (tests drive the window)
+  double exitAfterSeconds = 0;    // > 0: close after that long
+  // The ECG gating (view --ecg): the heart follows it instead of the free cine clock. Each
+  // change between gated and free-running is printed on stdout ("gating: ..."), and a summary
+  // line when the window closes.
+  LiveGating* gating = nullptr;
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -62,6 +71,13 @@ class ViewerWindow {
   void initImGui();
   // `last`: report how much of the heart's screen footprint the volume covered.
   void drawFrame(CineClock::Clock::time_point now, bool last);
+  // The gated frame: the scene at the cardiac time the gating gives for the frame's present
+  // instant, with the step the step control picks, timed for the latency estimate. The cine
+  // clock is set to match, so that the main panel shows the gated phase; paused, the cine clock
+  // rules.
+  void drawGatedFrame(bool last);
+  void drawOverlay(CineClock::Clock::time_point now, double nowS);
+  void reportGating(bool last);
   // Pixels of the heart box's screen rectangle that differ from the background, read back
   // before the panel is drawn over them, on stdout (lets tests see that the window drew the heart).
   void reportHeartFootprint();
@@ -70,6 +86,11 @@ class ViewerWindow {
 
   CardiacScene& scene_;
   int exitAfterFrames_;
+  double exitAfterSeconds_;
+  LiveGating* gating_;
+  std::unique_ptr<GatedDisplay> gatedDisplay_;
+  EcgPanel ecgPanel_;
+  int reportedGated_ = -1;  // the gated state last printed (-1: none yet)
   bool stereo_ = false;
   GLFWwindow* window_ = nullptr;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> renderWindow_;

@@ -1,7 +1,7 @@
-// `cardio4d gate [--source S] [--mode delayed|predictive] [--clock simulated]
+// `cardio4d gate [--source S] [--mode delayed|predictive] [--clock simulated|real]
 // [--no-interpolation] [--json]`: the sync error of the ECG-gated display, per scenario and
 // mode, under the simulated clock (ECG with true R peaks, render times from the calibrated
-// model with noise; deterministic).
+// model with noise; deterministic) or the real one (GateRealClock: the renderer in the loop).
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -10,6 +10,7 @@
 
 #include "ArgParser.h"
 #include "Command.h"
+#include "GateRealClock.h"
 #include "ecg/BeatDetector.h"
 #include "ecg/GateScenario.h"
 #include "ecg/GateSimulation.h"
@@ -21,7 +22,8 @@ namespace cardio {
 namespace {
 
 const char* const kUsage =
-    "usage: cardio4d gate [--source SOURCE] [--mode delayed|predictive] [--clock simulated]\n"
+    "usage: cardio4d gate [--source SOURCE] [--mode delayed|predictive]\n"
+    "                     [--clock simulated|real [--seconds N] [--size WxH]]\n"
     "                     [--no-interpolation] [--detector paper|pan-tompkins] [--phases N]\n"
     "                     [--json]\n\n"
     "Measures how far the ECG-gated heart is from the ECG: for every presented frame, the shown\n"
@@ -29,7 +31,11 @@ const char* const kUsage =
     "cycle earlier), in ms; plus the phases skipped and repeated. Runs every scenario (sinus\n"
     "40/60/72/120/180, step-60-90, pvc-10, af, noisy-72) unless --source names one synthetic\n"
     "source; both modes unless --mode names one.\n"
-    "  --clock             simulated (the only one here: the real clock needs the renderer)\n"
+    "  --clock             simulated (default) or real: HWRC renders a 64^3 phantom offscreen\n"
+    "                      (needs an X display) while the source plays in real time; each\n"
+    "                      frame's shown cardiac time against the truth at its glFinish\n"
+    "  --seconds N         real clock: run N seconds per scenario and mode (default 10)\n"
+    "  --size WxH          real clock: the offscreen window (default 256x256)\n"
     "  --no-interpolation  show whole phases, as the paper does\n"
     "  --detector          paper (default) or pan-tompkins\n"
     "  --phases            phases per R-R (default 10)\n"
@@ -159,18 +165,20 @@ void printText(const nlohmann::json& j) {
 }
 
 int runGate(const std::vector<std::string>& argv) {
-  const ArgParser args(argv, {"source", "mode", "clock", "detector", "phases", "plot"},
+  const ArgParser args(argv,
+                       {"source", "mode", "clock", "detector", "phases", "plot", "seconds", "size"},
                        {"json", "no-interpolation"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
   }
   const std::string clock = args.value("clock", "simulated");
-  if (clock == "real")
-    throw UsageError(
-        "--clock real needs the renderer in the loop, which gate does not have yet; "
-        "use --clock simulated");
-  if (clock != "simulated") throw UsageError("--clock must be simulated, got '" + clock + "'");
+  if (clock != "simulated" && clock != "real")
+    throw UsageError("--clock must be simulated or real, got '" + clock + "'");
+  const bool real = clock == "real";
+  if (!real && (args.has("seconds") || args.has("size")))
+    throw UsageError("--seconds and --size go with --clock real");
+  if (real && args.has("plot")) throw UsageError("--plot goes with --clock simulated");
   const int phases = args.integer("phases", 10);
   if (phases < 2 || phases > 100) throw UsageError("--phases must be 2..100");
   std::vector<GatingMode> modes{GatingMode::Delayed, GatingMode::Predictive};
@@ -180,10 +188,22 @@ int runGate(const std::vector<std::string>& argv) {
   const std::string detector = args.value("detector", "paper");
   const bool interpolated = !args.has("no-interpolation");
   std::string plot = args.value("plot", "");
+  RealClockRun realRun;
+  realRun.detector = detector;
+  realRun.clock.interpolation = interpolated;
+  realRun.clock.phases = static_cast<std::size_t>(phases);
+  realRun.seconds = args.number("seconds", realRun.seconds);
+  if (!(realRun.seconds > 0)) throw UsageError("--seconds must be positive");
+  if (const auto size = args.value("size")) realRun.size = parseSize(*size);
   for (const GateScenario& scenario : scenarios)
     for (const GatingMode mode : modes) {
-      const nlohmann::json j = runScenario(scenario, mode, interpolated, detector,
-                                           static_cast<std::size_t>(phases), plot);
+      realRun.scenario = scenario.name;
+      realRun.source = scenario.source;
+      realRun.stepAtS = scenario.stepAtS;
+      realRun.clock.mode = mode;
+      const nlohmann::json j = real ? runRealClock(realRun)
+                                    : runScenario(scenario, mode, interpolated, detector,
+                                                  static_cast<std::size_t>(phases), plot);
       plot.clear();  // the first run only
       if (args.has("json"))
         std::cout << j.dump() << "\n";
@@ -195,6 +215,6 @@ int runGate(const std::vector<std::string>& argv) {
 
 }  // namespace
 
-CARDIO4D_COMMAND("gate", "sync error of the ECG gating under the simulated clock", runGate);
+CARDIO4D_COMMAND("gate", "sync error of the ECG gating, simulated or with the renderer", runGate);
 
 }  // namespace cardio

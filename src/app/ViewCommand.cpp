@@ -9,7 +9,10 @@
 #include "ArgParser.h"
 #include "NanOption.h"
 #include "Command.h"
+#include "SizeOption.h"
 #include "ViewHeadless.h"
+#include "ecg/LiveGating.h"
+#include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
@@ -22,7 +25,8 @@ namespace {
 constexpr const char* usage =
     "usage: cardio4d view [INPUT] [--stereo MODE] [--headless] [--out DIR] [--frames N]\n"
     "                     [--size WxH] [--mapper NAME] [--exit-after-frames N]\n"
-    "                     [--nan replace|refuse]\n"
+    "                     [--nan replace|refuse] [--ecg SOURCE [--gating delayed|predictive]\n"
+    "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
     "  --headless   render phases offscreen to PNG instead of opening the window\n"
@@ -33,25 +37,18 @@ constexpr const char* usage =
     "               (softrc is used where the GL cannot run hwrc)\n"
     "  --exit-after-frames N  close the window after N frames, printing how many pixels of the\n"
     "               heart's screen footprint the last one drew (a check for scripts and tests)\n"
+    "  --ecg        gate the heart to a live ECG source (synthetic:hr=72,..., file:PATH,\n"
+    "               serial:DEVICE,..., usb:VID:PID; docs/ECG-SOURCES.md); the window only. When\n"
+    "               the source stalls or disconnects the heart runs free at the last heart\n"
+    "               rate until R peaks return. State changes and, on closing, a summary go to\n"
+    "               stdout as 'gating: ...' lines\n"
+    "  --gating     delayed (the paper: one cycle behind the ECG, default) or predictive\n"
+    "  --detector   R-peak detector: paper (default) or pan-tompkins\n"
+    "  --exit-after-seconds S  close the window after S seconds\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
     "keys: space pause/resume, left/right step a phase when paused, m next mapper, q/Esc quit\n";
-
-struct Size {
-  int width, height;
-};
-
-Size parseSize(const std::string& text) {
-  std::istringstream in(text);
-  Size s{0, 0};
-  char x = 0;
-  std::string rest;
-  if (!(in >> s.width >> x >> s.height) || x != 'x' || (in >> rest) || s.width < 16 ||
-      s.height < 16 || s.width > 8192 || s.height > 8192)
-    throw UsageError("option --size expects WxH between 16 and 8192, got '" + text + "'");
-  return s;
-}
 
 // Only quad-buffer (the window's own stereo visual) and off exist so far.
 bool wantsQuadBuffer(const std::string& mode) {
@@ -78,6 +75,12 @@ int positiveInteger(const ArgParser& args, const std::string& name, int fallback
   return n;
 }
 
+GatingMode parseGating(const std::string& name) {
+  if (name == "delayed") return GatingMode::Delayed;
+  if (name == "predictive") return GatingMode::Predictive;
+  throw UsageError("option --gating expects delayed or predictive, got '" + name + "'");
+}
+
 #ifdef CARDIO4D_HAVE_GUI
 // Runs the window; false when none could be opened (the reason is on stderr).
 bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& status) {
@@ -93,7 +96,9 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 #endif
 
 int runView(const std::vector<std::string>& argv) {
-  ArgParser args(argv, {"stereo", "out", "frames", "size", "exit-after-frames", "mapper", "nan"},
+  ArgParser args(argv,
+                 {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
+                  "mapper", "nan", "ecg", "gating", "detector"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -125,9 +130,24 @@ int runView(const std::vector<std::string>& argv) {
   window.quadBufferStereo = quadBuffer;
   window.exitAfterFrames =
       args.has("exit-after-frames") ? positiveInteger(args, "exit-after-frames", 1) : 0;
+  if (args.has("exit-after-seconds")) {
+    window.exitAfterSeconds = args.number("exit-after-seconds", 0);
+    if (!(window.exitAfterSeconds > 0))
+      throw UsageError("option --exit-after-seconds expects a positive number");
+  }
 #else
+  if (args.has("ecg")) throw UsageError("--ecg needs the window, and this build has none");
   if (!args.has("headless")) std::cerr << "view: built without the window: rendering headless\n";
 #endif
+  LiveGatingOptions gatingOptions;
+  gatingOptions.clock.mode = parseGating(args.value("gating", "delayed"));
+  gatingOptions.detector = args.value("detector", "paper");
+  if (args.has("ecg") && args.has("headless"))
+    throw UsageError("--ecg gates the window: it does not go with --headless");
+  if (!args.has("ecg") && (args.has("gating") || args.has("detector")))
+    throw UsageError("--gating and --detector need --ecg SOURCE");
+  // The source is opened (and a bad spec refused) before the load.
+  std::unique_ptr<EcgSource> ecg = args.has("ecg") ? openEcgSource(*args.value("ecg")) : nullptr;
   if (!haveXDisplay())
     throw std::runtime_error(
         "no display: run under xvfb-run, e.g. xvfb-run -a cardio4d view --headless");
@@ -139,8 +159,16 @@ int runView(const std::vector<std::string>& argv) {
   scene.setShading(true);
   scene.setMapper(mapper);
 #ifdef CARDIO4D_HAVE_GUI
+  std::unique_ptr<LiveGating> gating;
+  if (ecg) {
+    gatingOptions.clock.phases = scene.phaseCount();
+    gatingOptions.fallbackHeartRateBpm = 60000.0 / scene.rrIntervalMs();
+    gating = std::make_unique<LiveGating>(*ecg, gatingOptions);
+    window.gating = gating.get();
+  }
   int status = 0;
   if (!args.has("headless") && runWindow(scene, window, status)) return status;
+  if (ecg) throw std::runtime_error("--ecg needs the window, which could not be opened");
 #endif
   if (quadBuffer) std::cerr << "view: quad-buffer stereo needs the window: rendering mono\n";
   if (headless.frames > static_cast<int>(scene.phaseCount()))

@@ -321,6 +321,10 @@ void CardiacScene::setJitter(bool jitter) {
   vtkGpu_->SetUseJittering(jitter);
 }
 
+void CardiacScene::setSampleStep(double voxels) { hwrc_->SetSampleStep(voxels); }
+
+double CardiacScene::sampleStep() const { return hwrc_->GetSampleStep(); }
+
 void CardiacScene::forgetSoftrc() {
   for (auto& raycaster : softRaycasters_) raycaster.reset();
   for (auto& volume : softVolumes_) volume.reset();

@@ -102,6 +102,10 @@ class CardiacScene {
   // Jittered ray starts (RENDERING.md, on by default) in all three renderers.
   void setJitter(bool jitter);
   bool jitter() const { return jitter_; }
+  // HWRC's ray-sampling step in voxels (RENDERING.md), the knob the ECG gating's step control
+  // turns (paper 3.7); vtk-gpu and SOFTRC keep their own.
+  void setSampleStep(double voxels);
+  double sampleStep() const;
   // The default view: the heart from left anterior oblique 30, caudal 20 (CameraSetup),
   // filling most of the viewport.
   void resetCamera();

@@ -126,12 +126,15 @@ TEST(CliEcgGate, BadSourcesAndOptionsExitWithStatus2AndTheReason) {
       {"ecg --source nowhere:1", "unknown ECG source"},
       {"ecg --source file:/no/such/record.hea", "/no/such/record.hea"},
       {"ecg --source synthetic:hr=5", "hr"},
-      {"ecg --source serial:/dev/ttyUSB9", "live source"},
+      {"ecg --source serial:/dev/ttyNoSuchPort9 --seconds 0.5", "cannot open"},
+      {"ecg --source synthetic:hr=72 --seconds 3", "read whole"},
       {"ecg --source synthetic:hr=72 --detector hamilton", "hamilton"},
       {"ecg", "--source"},
       {"gate --source file:/no/such/record.hea", "/no/such/record.hea"},
       {"gate --mode sideways", "--mode"},
-      {"gate --clock real", "renderer"},
+      {"gate --clock wall", "--clock"},
+      {"gate --seconds 5", "--clock real"},
+      {"gate --clock real --size 3x3", "--size"},
       {"gate --phases 1", "--phases"}};
   for (const auto& [arguments, reason] : bad) {
     const CliRun r = cardio4d(arguments, dir);
