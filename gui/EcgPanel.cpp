@@ -44,12 +44,20 @@ void EcgPanel::drawStrip(const LiveGating& gating, double nowS) {
   }
   for (const double r : gating.rTimes())
     if (x(r) >= origin.x) draw->AddLine(ImVec2(x(r), top), ImVec2(x(r), top + 12), kRMark, 2);
-  // The displayed phase: the R-R share each frame showed, 0 at the bottom, 1 at the top.
+  // The displayed phase: the R-R share each frame showed, 0 at the bottom, 1 at the top; frames
+  // joined within a cycle.
+  const StripPoint* before = nullptr;
   for (const StripPoint& f : gating.shown()) {
     const float px = x(f.timeS);
     if (px < origin.x || px > origin.x + kStripWidth) continue;
-    const float py = bottom - kPhaseHeight * static_cast<float>(f.value);
-    draw->AddCircleFilled(ImVec2(px, py), 1.5f, f.gated ? kGated : kFree);
+    const ImVec2 p(px, bottom - kPhaseHeight * static_cast<float>(f.value));
+    const ImU32 colour = f.gated ? kGated : kFree;
+    draw->AddCircleFilled(p, 1.5f, colour);
+    if (before && f.value >= before->value)
+      draw->AddLine(
+          ImVec2(x(before->timeS), bottom - kPhaseHeight * static_cast<float>(before->value)), p,
+          colour);
+    before = &f;
   }
   ImGui::Dummy(ImVec2(kStripWidth, bottom - top + 2));
   ImGui::TextDisabled("last %.0f s: ECG, R marks (red); shown R-R share (green gated, orange free)",
@@ -58,7 +66,9 @@ void EcgPanel::drawStrip(const LiveGating& gating, double nowS) {
 
 void EcgPanel::draw(const LiveGating& gating, const GatedDisplay& display, double nowS,
                     bool paused) {
-  ImGui::SetNextWindowPos(ImVec2(12, 560), ImGuiCond_FirstUseEver);
+  // Bottom left, under the main panel.
+  ImGui::SetNextWindowPos(ImVec2(12, ImGui::GetIO().DisplaySize.y - 12), ImGuiCond_FirstUseEver,
+                          ImVec2(0, 1));
   ImGui::Begin("ECG gating", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   const LiveGatingOptions& o = gating.options();
   const EcgSource& source = gating.source();

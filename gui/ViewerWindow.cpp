@@ -6,7 +6,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPNGWriter.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -14,6 +16,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -51,6 +54,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
     : scene_(scene),
       exitAfterFrames_(options.exitAfterFrames),
       exitAfterSeconds_(options.exitAfterSeconds),
+      screenshot_(options.screenshot),
       gating_(options.gating),
       clock_(phasePercents(scene), 60000.0 / scene.rrIntervalMs(), CineClock::Clock::now()),
       camera_(scene.renderer()) {
@@ -268,6 +272,34 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+void ViewerWindow::saveScreenshot(const std::string& path) {
+  // GL entry points past 1.1 come from the context (GLFW's loader), not from libGL's exports.
+  using BindFramebuffer = void (*)(unsigned, unsigned);
+  using ReadPixels = void (*)(int, int, int, int, unsigned, unsigned, void*);
+  using ReadBuffer = void (*)(unsigned);
+  const auto bind = reinterpret_cast<BindFramebuffer>(glfwGetProcAddress("glBindFramebuffer"));
+  const auto read = reinterpret_cast<ReadPixels>(glfwGetProcAddress("glReadPixels"));
+  const auto buffer = reinterpret_cast<ReadBuffer>(glfwGetProcAddress("glReadBuffer"));
+  constexpr unsigned kReadFramebuffer = 0x8CA8, kBack = 0x0405, kRgb = 0x1907,
+                     kUnsignedByte = 0x1401;
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(width, height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  bind(kReadFramebuffer, 0);  // the window's own, where ImGui drew over VTK's blit
+  buffer(kBack);
+  read(0, 0, width, height, kRgb, kUnsignedByte,
+       image->GetScalarPointer());  // rows bottom up, as VTK's
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path))
+    throw std::runtime_error("cannot write the screenshot " + path);
+  std::cout << "view: screenshot " << path << "\n";
+}
+
 void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   if (gating_ && !clock_.paused()) {
     drawGatedFrame(last);
@@ -288,6 +320,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
   if (gating_) gating_->poll(nowS);  // paused: the strip chart goes on
   drawOverlay(now, nowS);
+  if (last && !screenshot_.empty()) saveScreenshot(screenshot_);
   glfwSwapBuffers(window_);
   if (gating_) reportGating(last);
 }
@@ -311,6 +344,7 @@ void ViewerWindow::drawGatedFrame(bool last) {
   reportFallback(scene_.fallBackOnFrameError());
   if (last) reportHeartFootprint();
   drawOverlay(now, startS);
+  if (last && !screenshot_.empty()) saveScreenshot(screenshot_);
   glfwSwapBuffers(window_);
   renderWindow_->WaitForCompletion();  // on screen (as far as the GL can tell)
   gatedDisplay_->end(frame, renderedS, EcgSource::nowS());
@@ -341,6 +375,7 @@ void ViewerWindow::reportGating(bool last) {
 }
 
 int ViewerWindow::run() {
+  if (gating_) gating_->start();
   const auto begin = CineClock::Clock::now();
   auto last = begin;
   for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {

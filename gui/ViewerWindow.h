@@ -31,6 +31,7 @@ struct ViewerWindowOptions {
   bool quadBufferStereo = false;  // ask for a GLFW_STEREO visual (shutter glasses)
   int exitAfterFrames = 0;        // > 0: close after that many frames (tests drive the window)
   double exitAfterSeconds = 0;    // > 0: close after that long
+  std::string screenshot;         // non-empty: the last frame (panels included) to this PNG
   // The ECG gating (view --ecg): the heart follows it instead of the free cine clock. Each
   // change between gated and free-running is printed on stdout ("gating: ..."), and a summary
   // line when the window closes.
@@ -78,6 +79,9 @@ class ViewerWindow {
   void drawGatedFrame(bool last);
   void drawOverlay(CineClock::Clock::time_point now, double nowS);
   void reportGating(bool last);
+  // The window's back buffer as drawn (scene and panels) to a PNG; std::runtime_error naming
+  // the file when it cannot be written.
+  void saveScreenshot(const std::string& path);
   // Pixels of the heart box's screen rectangle that differ from the background, read back
   // before the panel is drawn over them, on stdout (lets tests see that the window drew the heart).
   void reportHeartFootprint();
@@ -87,6 +91,7 @@ class ViewerWindow {
   CardiacScene& scene_;
   int exitAfterFrames_;
   double exitAfterSeconds_;
+  std::string screenshot_;
   LiveGating* gating_;
   std::unique_ptr<GatedDisplay> gatedDisplay_;
   EcgPanel ecgPanel_;

@@ -57,6 +57,7 @@ nlohmann::json runRealClock(const RealClockRun& run) {
   LiveGating gating(*source, options);
   GatedDisplay display(scene, gating);
   display.calibrate(window);
+  gating.start();
 
   std::vector<GateFrame> frames;
   double gatedAtS = -1, frameSum = 0;

@@ -11,6 +11,7 @@
 #include "Command.h"
 #include "SizeOption.h"
 #include "ViewHeadless.h"
+#include "ecg/BeatDetector.h"
 #include "ecg/LiveGating.h"
 #include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
@@ -27,6 +28,7 @@ constexpr const char* usage =
     "                     [--size WxH] [--mapper NAME] [--exit-after-frames N]\n"
     "                     [--nan replace|refuse] [--ecg SOURCE [--gating delayed|predictive]\n"
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
+    "                     [--screenshot FILE.png]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
     "  --headless   render phases offscreen to PNG instead of opening the window\n"
@@ -45,6 +47,7 @@ constexpr const char* usage =
     "  --gating     delayed (the paper: one cycle behind the ECG, default) or predictive\n"
     "  --detector   R-peak detector: paper (default) or pan-tompkins\n"
     "  --exit-after-seconds S  close the window after S seconds\n"
+    "  --screenshot FILE.png  with --exit-after-*: the last frame, panels included, to FILE\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
@@ -98,7 +101,7 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
-                  "mapper", "nan", "ecg", "gating", "detector"},
+                  "mapper", "nan", "ecg", "gating", "detector", "screenshot"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -130,6 +133,10 @@ int runView(const std::vector<std::string>& argv) {
   window.quadBufferStereo = quadBuffer;
   window.exitAfterFrames =
       args.has("exit-after-frames") ? positiveInteger(args, "exit-after-frames", 1) : 0;
+  window.screenshot = args.value("screenshot", "");
+  if (!window.screenshot.empty() && !args.has("exit-after-frames") &&
+      !args.has("exit-after-seconds"))
+    throw UsageError("--screenshot takes the last frame: give --exit-after-frames or -seconds");
   if (args.has("exit-after-seconds")) {
     window.exitAfterSeconds = args.number("exit-after-seconds", 0);
     if (!(window.exitAfterSeconds > 0))
@@ -142,6 +149,7 @@ int runView(const std::vector<std::string>& argv) {
   LiveGatingOptions gatingOptions;
   gatingOptions.clock.mode = parseGating(args.value("gating", "delayed"));
   gatingOptions.detector = args.value("detector", "paper");
+  makeBeatDetector(gatingOptions.detector, 360);  // a bad name is refused before the load
   if (args.has("ecg") && args.has("headless"))
     throw UsageError("--ecg gates the window: it does not go with --headless");
   if (!args.has("ecg") && (args.has("gating") || args.has("detector")))

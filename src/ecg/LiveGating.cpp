@@ -23,6 +23,9 @@ LiveGating::LiveGating(EcgSource& source, const LiveGatingOptions& options)
   makeBeatDetector(options.detector, 360);  // a bad name fails here, not at the first sample
   restart();
   reason_ = "waiting for R peaks";
+}
+
+void LiveGating::start() {
   if (source_.state() == EcgSourceState::Idle) source_.start();
 }
 

@@ -36,9 +36,13 @@ struct StripPoint {
 
 class LiveGating {
  public:
-  // The source must outlive this; it is started here when idle. Throws std::invalid_argument
-  // for a bad detector name or clock option.
+  // The source must outlive this. Throws std::invalid_argument for a bad detector name or
+  // clock option.
   LiveGating(EcgSource& source, const LiveGatingOptions& options);
+
+  // Starts the source when it is idle: when the display starts (after its calibration), so
+  // that a recording or a fault plan plays from the first frame on.
+  void start();
 
   // Drains the queue up to `nowS` into the detector and the clock, and decides whether the
   // display is gated or running free.

@@ -31,9 +31,10 @@ class GatedDisplay {
 
   GatedDisplay(CardiacScene& scene, LiveGating& gating);
 
-  // The short render calibration: frames at steps 0.25, 0.5, 1 and 2 voxels (the first at each
-  // discarded as a warm-up), glFinish-bounded, fitted to t = a + b / step; builds the table and
-  // the controller around the present budget. `window` shows the scene.
+  // The short render calibration: frames at steps 2, 1, 0.5 and 0.25 voxels (the first at each
+  // discarded as a warm-up; the finer steps left out once frames take over 0.5 s),
+  // glFinish-bounded, fitted to t = a + b / step; builds the table and the controller around
+  // the present budget. `window` shows the scene.
   void calibrate(vtkRenderWindow* window);
   const StepCalibration& calibration() const { return calibration_; }
 
