@@ -4,6 +4,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 
@@ -83,6 +84,10 @@ nlohmann::json runRealClock(const RealClockRun& run) {
   const EcgSignal truth = truthOf(*source, run.source, stepAtS);
   const SyncError e =
       SyncError::measure(frames, truth, run.clock, gatedAtS + kRealClockSettleS, stepAtS);
+  if (e.frames == 0)
+    std::cerr << "gate: " << run.source << ": no frame was scored in " << run.seconds
+              << " s (the display gates after two R peaks; scoring starts " << kRealClockSettleS
+              << " s later)\n";
   const StepCalibration& c = display.calibration();
   nlohmann::json j = {
       {"scenario", run.scenario},
