@@ -18,7 +18,7 @@ namespace {
 const char* const kUsage =
     "usage: cardio4d phantom --out DIR [--size N] [--dims XxYxZ] [--spacing AxBxC]\n"
     "                        [--phases N] [--hr BPM] [--ef F] [--noise S] [--seed N]\n"
-    "                        [--format mha|mhd|nrrd|nii|nii.gz] [--json]\n\n"
+    "                        [--lvot open|closed] [--format mha|mhd|nrrd|nii|nii.gz] [--json]\n\n"
     "Writes the built-in 4D heart phantom to DIR: manifest.json, one volume per phase\n"
     "(phase_00.mha ...) and truth.json (chamber volumes per phase, ejection fraction).\n"
     "  --size N         N^3 voxels over a 200 mm field of view (default 192)\n"
@@ -29,6 +29,7 @@ const char* const kUsage =
     "  --ef F           LV ejection fraction, 0.6 or 60 (default 0.6)\n"
     "  --noise S        Gaussian noise sigma in HU (default 15)\n"
     "  --seed N         noise seed (default 1)\n"
+    "  --lvot open      join the LV outflow tract to the aorta during ejection (default closed)\n"
     "  --format F       phase file format (default mha)\n"
     "  --json           print the summary as one JSON object\n";
 
@@ -36,7 +37,7 @@ const char* const kUsage =
 // validates both the same way.
 std::string phantomSpec(const ArgParser& args) {
   std::string spec;
-  for (const char* key : {"size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed"})
+  for (const char* key : {"size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed", "lvot"})
     if (const auto v = args.value(key))
       spec += (spec.empty() ? "" : ",") + std::string(key) + "=" + *v;
   return spec;
@@ -50,7 +51,8 @@ void writeText(const std::string& path, const std::string& text) {
 
 int runPhantom(const std::vector<std::string>& argv) {
   const ArgParser args(
-      argv, {"out", "size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed", "format"},
+      argv,
+      {"out", "size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed", "lvot", "format"},
       {"json"});
   if (args.helpRequested()) {
     std::cout << kUsage;

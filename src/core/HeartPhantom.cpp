@@ -120,8 +120,8 @@ void parallelFor(long count, const std::function<void(long)>& task) {
 PhantomOptions PhantomOptions::parse(const std::string& keyValues) {
   std::string text = keyValues;
   if (text.rfind("phantom:", 0) == 0) text = text.substr(8);
-  const KeyValueList kv(text, {"size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed"},
-                        "phantom");
+  const KeyValueList kv(
+      text, {"size", "dims", "spacing", "phases", "hr", "ef", "noise", "seed", "lvot"}, "phantom");
   PhantomOptions o;
   o.dimensions = parseDimensions(kv);
   o.spacing = parseSpacing(kv, o.dimensions);
@@ -144,6 +144,10 @@ PhantomOptions PhantomOptions::parse(const std::string& keyValues) {
     throw std::invalid_argument("phantom: seed must be an integer 0..4294967295, got " +
                                 kv.text("seed", ""));
   o.seed = static_cast<std::uint32_t>(seed);
+  const std::string lvot = kv.text("lvot", "closed");
+  if (lvot != "open" && lvot != "closed")
+    throw std::invalid_argument("phantom: lvot must be open or closed, got '" + lvot + "'");
+  o.aorticValveOpen = lvot == "open";
   // int16 phases plus the float thorax voxelised once (HeartPhantom::generate).
   const double voxels = 1.0 * o.dimensions[0] * o.dimensions[1] * o.dimensions[2];
   const double bytes = voxels * (2.0 * o.phases + 4.0);
@@ -183,7 +187,8 @@ VolumeGeometry HeartPhantom::geometry() const {
 double HeartPhantom::phasePercent(int phase) const { return 100.0 * phase / options_.phases; }
 
 PhantomAnatomy HeartPhantom::anatomy(int phase) const {
-  return PhantomAnatomy(phasePercent(phase) / 100, options_.ejectionFraction);
+  return PhantomAnatomy(phasePercent(phase) / 100, options_.ejectionFraction,
+                        options_.aorticValveOpen);
 }
 
 PhaseSeries HeartPhantom::generate() const {

@@ -23,10 +23,12 @@ struct PhantomOptions {
   double ejectionFraction = 0.60;
   double noiseSigmaHu = 15.0;
   std::uint32_t seed = 1;
+  bool aorticValveOpen = false;  // lvot=open: the LV outflow joins the aorta during ejection
 
   // Parses `phantom:` options (the "phantom:" prefix is optional): size=N (N^3 at 200 mm field
   // of view), dims=XxYxZ (200 mm field of view unless spacing is given), spacing=AxBxC or A
-  // (mm), phases=N, hr=BPM, ef=FRACTION (0.6) or PERCENT (60), noise=SIGMA_HU, seed=N.
+  // (mm), phases=N, hr=BPM, ef=FRACTION (0.6) or PERCENT (60), noise=SIGMA_HU, seed=N,
+  // lvot=open|closed (closed).
   // Throws std::invalid_argument naming the bad key.
   static PhantomOptions parse(const std::string& keyValues);
 };

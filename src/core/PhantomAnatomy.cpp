@@ -47,6 +47,9 @@ constexpr double kRvApexAboveLvApex = 22, kRvWall = 4, kRvEfRatio = 0.85;
 constexpr double kAtrialWall = 3, kAtrialMinRatio = 0.55, kSeptumU = 8;
 const Vec3 kLaSemiAxes{22, 28, 22}, kRaSemiAxes{22, 26, 24};  // largest (end-systole)
 constexpr double kLaV = 10, kRaV = -2;
+// Aortic root (heart frame, beside the LV base) and the open valve's radius.
+const Vec3 kAorticRoot{6, -26, -10};
+constexpr double kAorticValveRadius = 7, kEjectionStart = 0.05;
 
 double lvCapFactor() { return (1 + kLvCut) - (1 + std::pow(kLvCut, 3)) / 3; }
 
@@ -71,8 +74,12 @@ struct PhantomAnatomy::Heart {
   double wOffset(double pw) const { return dot3(w, origin) + pw; }
 };
 
-PhantomAnatomy::PhantomAnatomy(double rrFraction, double ejectionFraction) : layers_(LayerCount) {
+PhantomAnatomy::PhantomAnatomy(double rrFraction, double ejectionFraction, bool aorticValveOpen)
+    : layers_(LayerCount) {
   const Heart h = heartAt(rrFraction, ejectionFraction);
+  const double t = rrFraction - std::floor(rrFraction);
+  if (aorticValveOpen && t > kEjectionStart && t < PhantomMotion::kEndSystole)
+    addAorticValveOpening(h);
   addThorax();
   addPericardialFat(heartAt(0, ejectionFraction));
   addGreatVessels(h);
@@ -197,6 +204,16 @@ void PhantomAnatomy::addChambers(const Heart& h) {
   for (const auto& c : chambers_) add(Cavity, c.cavity);
 }
 
+void PhantomAnatomy::addAorticValveOpening(const Heart& h) {
+  // From inside the LV base, next to its wall on the aortic side, to the root's centre: a neck
+  // narrower than both the LV and the aorta, the case the blood-pool leak guard must cut. It is
+  // the first cavity solid, so the chambers override it where they meet.
+  const double edge = h.a * std::sqrt(1 - kLvCut * kLvCut);  // LV cavity radius at the base
+  const Vec3 inside = h.at(0, -(edge - kAorticValveRadius), h.base + 4);
+  const Vec3 root = h.at(kAorticRoot[0], kAorticRoot[1], h.base + kAorticRoot[2]);
+  add(Cavity, PhantomSolid::capsule(inside, root, kAorticValveRadius, kLeftBloodHu));
+}
+
 void PhantomAnatomy::addPericardialFat(const Heart& h) {
   // A static sac hugging the heart at end-diastole: the heart's outer ellipsoids grown by a
   // few millimetres, so fat fills the grooves and the space the heart leaves in systole.
@@ -259,7 +276,7 @@ void PhantomAnatomy::addThorax() {
 
 void PhantomAnatomy::addGreatVessels(const Heart& h) {
   // Aorta: root at the LV outflow, ascending to the right, arch, descending left of the spine.
-  const Vec3 root = h.at(6, -26, h.base - 10);
+  const Vec3 root = h.at(kAorticRoot[0], kAorticRoot[1], h.base + kAorticRoot[2]);
   addTube(Vessel,
           {root,
            add3(root, {-6, -4, 22}),

@@ -24,8 +24,10 @@ struct PhantomChamber {
 
 class PhantomAnatomy {
  public:
-  // `rrFraction` in [0, 1): 0 is end-diastole (the R wave).
-  PhantomAnatomy(double rrFraction, double ejectionFraction);
+  // `rrFraction` in [0, 1): 0 is end-diastole (the R wave). With `aorticValveOpen`, a channel
+  // of blood through the valve ring joins the LV outflow tract to the aortic root while the LV
+  // ejects (the chamber volumes stay those of the cavities).
+  PhantomAnatomy(double rrFraction, double ejectionFraction, bool aorticValveOpen = false);
 
   const std::vector<PhantomSolid>& solids() const { return solids_; }
   // The leading solids that never move (body, lungs, bone, pericardial fat).
@@ -46,6 +48,7 @@ class PhantomAnatomy {
   void addChambers(const Heart& h);
   void addPericardialFat(const Heart& endDiastole);
   void addGreatVessels(const Heart& h);
+  void addAorticValveOpening(const Heart& h);
   void addCoronaries(const Heart& h);
   void addTube(Layer layer, const std::vector<Vec3>& path, double radius, double hu);
 
