@@ -1,6 +1,7 @@
 // `cardio4d function INPUT [--chamber lv|rv] [--seed x,y,z] [--json] [--plot F.png]`: the
 // chamber's blood-pool volume in every phase, ED/ES, EDV, ESV, SV and EF (sampled and from the
 // periodic fit), as docs/FUNCTION.md describes.
+#include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -45,8 +46,10 @@ void writePlot(const ChamberFunction& f, const std::string& chamber, const std::
   std::vector<double> t;
   for (double p : f.phasePercent) t.push_back(p / 100);
   PlotSeries phases{"phase volumes", f.phasePercent, f.volumesMl};
-  PlotSeries ed{"ED", {f.phasePercent[f.phaseEd]}, {f.edvMl}};
-  PlotSeries es{"ES", {f.phasePercent[f.phaseEs]}, {f.esvMl}};
+  // ED and ES as vertical marks from zero up to their volumes (a line needs two points).
+  const double edAt = f.phasePercent[f.phaseEd], esAt = f.phasePercent[f.phaseEs];
+  PlotSeries ed{"ED", {edAt, edAt}, {0, f.edvMl}};
+  PlotSeries es{"ES", {esAt, esAt}, {0, f.esvMl}};
   std::vector<PlotSeries> series{phases};
   if (f.fitHarmonics > 0) {
     const PeriodicFit fit(t, f.volumesMl);
@@ -97,7 +100,10 @@ int runFunction(const std::vector<std::string>& argv) {
   }
   BloodPoolOptions options;
   options.papillaryInPool = papillary == "in";
+  const auto start = std::chrono::steady_clock::now();
   const ChamberFunction f = VentricularFunction::measure(series, *seed, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (const auto plot = args.value("plot")) writePlot(f, chamber == "lv" ? "LV" : "RV", *plot);
 
   if (args.has("json")) {
@@ -119,7 +125,8 @@ int runFunction(const std::vector<std::string>& argv) {
                               {"seed_mm", f.seedMm},
                               {"seed", automatic ? "automatic" : "given"},
                               {"papillary", papillary},
-                              {"cut_off_ml", f.cutOffMl}};
+                              {"cut_off_ml", f.cutOffMl},
+                              {"seconds_per_phase", seconds / f.volumesMl.size()}};
     std::cout << j.dump() << "\n";
     return 0;
   }

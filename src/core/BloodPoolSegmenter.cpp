@@ -145,13 +145,14 @@ std::size_t climb(const std::vector<float>& D, const Crop& crop, std::array<int,
 }
 
 // Basins of the distance map, flooded from its maxima in order of decreasing D (a watershed).
-// Where two basins meet at a saddle of height D_s they merge unless the neck is narrow:
-// D_s < kNeckFraction * min(peak_a, peak_b). Returns each pool voxel's basin (-1 outside).
+// Where two basins meet at a saddle of height D_s they merge unless the neck is narrow,
+// D_s < neckFraction * min(peak_a, peak_b), and both already hold at least minVoxels (a thin
+// recess of the chamber itself never does). find() gives each pool voxel's basin.
 class NeckWatershed {
  public:
   NeckWatershed(const std::vector<std::uint8_t>& pool, const std::vector<float>& D,
-                const Crop& crop, double neckFraction)
-      : parent_(pool.size(), -1), peak_(pool.size(), 0.f) {
+                const Crop& crop, double neckFraction, std::size_t minVoxels)
+      : parent_(pool.size(), -1), peak_(pool.size(), 0.f), size_(pool.size(), 0) {
     std::vector<std::int64_t> order;
     for (std::size_t n = 0; n < pool.size(); ++n)
       if (pool[n]) order.push_back(static_cast<std::int64_t>(n));
@@ -168,13 +169,18 @@ class NeckWatershed {
         const std::int64_t basin = find(q);
         if (own < 0) {
           own = basin;
-        } else if (basin != own && D[n] >= neckFraction * std::min(peak_[own], peak_[basin])) {
+        } else if (basin != own) {
+          const bool neck = D[n] < neckFraction * std::min(peak_[own], peak_[basin]) &&
+                            std::min(size_[own], size_[basin]) >= minVoxels;
+          if (neck) continue;
           parent_[basin] = own;
           peak_[own] = std::max(peak_[own], peak_[basin]);
+          size_[own] += size_[basin];
         }
       }
       parent_[n] = own < 0 ? n : own;
       if (own < 0) peak_[n] = D[n];
+      ++size_[own < 0 ? n : own];
     }
   }
 
@@ -187,6 +193,7 @@ class NeckWatershed {
  private:
   std::vector<std::int64_t> parent_;
   std::vector<float> peak_;
+  std::vector<std::size_t> size_;
 };
 
 }  // namespace
@@ -217,7 +224,9 @@ BloodPool BloodPoolSegmenter::segment(const Volume& volume, const Vec3& seedMm) 
   const std::size_t centre =
       climb(D, crop, {start[0] - crop.lo[0], start[1] - crop.lo[1], start[2] - crop.lo[2]});
   result.inscribedRadiusMm = D[centre];
-  NeckWatershed basins(pool, D, crop, kNeckFraction);
+  const double voxelMl = g.spacing[0] * g.spacing[1] * g.spacing[2] / 1000;
+  NeckWatershed basins(pool, D, crop, kNeckFraction,
+                       static_cast<std::size_t>(std::ceil(kMinBasinMl / voxelMl)));
   std::vector<std::uint8_t> member(pool.size(), 0);
   const std::int64_t chamber = basins.find(static_cast<std::int64_t>(centre));
   for (std::size_t n = 0; n < pool.size(); ++n)
@@ -244,7 +253,6 @@ BloodPool BloodPoolSegmenter::segment(const Volume& volume, const Vec3& seedMm) 
           sum += threshold_.bloodFraction(hu);
         }
       }
-  const double voxelMl = g.spacing[0] * g.spacing[1] * g.spacing[2] / 1000;
   result.found = true;
   result.volumeMl = sum * voxelMl;
   result.cutOffMl = cut * voxelMl;

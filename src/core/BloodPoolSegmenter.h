@@ -6,13 +6,15 @@
 //  2. Papillary muscles and trabeculae: with `papillaryInPool` (the default) every hole the pool
 //     encloses in an axial slice is filled and counted as blood; otherwise they stay out.
 //  3. Leak guard at narrow necks (valve planes): D is the distance (mm) from each pool voxel to
-//     the nearest non-pool voxel. From the seed, D is climbed to its local maximum: the centre
-//     of the chamber, D = rho, the radius of its largest inscribed ball. The pool's "cores" are
-//     the connected parts of D > kNeckFraction * rho; each pool voxel joins the core whose flood
-//     reaches it first when the pool is flooded from all cores in order of decreasing D (a
-//     watershed of the distance map). The chamber is the seed's core and what it floods, so a
-//     neck narrower than kNeckFraction * rho (an open aortic valve, a mitral ring) separates the
-//     chamber from whatever lies beyond (aorta, atrium) wherever that has a core of its own.
+//     the nearest voxel outside the pool. The pool is flooded from the maxima of D downwards (a
+//     watershed of the distance map); each maximum starts a basin, and a basin's peak is the
+//     radius of its largest inscribed ball. Where two basins meet at a saddle of height D_s
+//     (the radius of the neck between them) they stay apart when
+//         D_s < kNeckFraction * min(peak_a, peak_b)  and both hold >= kMinBasinMl already,
+//     and merge otherwise. The chamber is the basin of the seed (the seed climbs D to its local
+//     maximum, the chamber's centre). So an open aortic valve (neck 7 mm between the LV and the
+//     14 mm aorta in the phantom) or a leaky mitral ring cuts the aorta or atrium off, while
+//     the chamber's own recesses (apex, RV horns, noise ripples of D) stay in.
 //  4. Volume by partial-volume fraction: chamber voxels whose six neighbours are all chamber
 //     count 1; the chamber's boundary voxels, and the voxels below threshold touching them,
 //     count BloodThreshold::bloodFraction(HU).
@@ -38,7 +40,7 @@ struct BloodPool {
 
 class BloodPoolSegmenter {
  public:
-  static constexpr double kNeckFraction = 0.7;
+  static constexpr double kNeckFraction = 0.7, kMinBasinMl = 3;
   static constexpr double kSeedSearchMm = 5;
 
   BloodPoolSegmenter(const BloodThreshold& threshold, const BloodPoolOptions& options = {});
