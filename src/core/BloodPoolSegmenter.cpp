@@ -245,7 +245,6 @@ BloodPool BloodPoolSegmenter::segment(const Volume& volume, const Vec3& seedMm) 
         for (const auto& s : kSteps) touching += inChamber(i + s[0], j + s[1], k + s[2]);
         const double hu = volume.at(i + crop.lo[0], j + crop.lo[1], k + crop.lo[2]);
         if (member[n]) {
-          ++result.voxels;
           sum += touching == 6 ? 1.0 : threshold_.bloodFraction(hu);
         } else if (pool[n]) {
           ++cut;

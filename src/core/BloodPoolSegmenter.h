@@ -32,7 +32,6 @@ struct BloodPoolOptions {
 struct BloodPool {
   bool found = false;      // false: no pool voxel near the seed
   double volumeMl = 0;     // partial-volume weighted
-  std::size_t voxels = 0;  // chamber voxels at or above threshold (after hole filling)
   double cutOffMl = 0;     // pool volume beyond the necks, left out by the leak guard
   Vec3 centreMm{0, 0, 0};  // the largest inscribed ball's centre (a seed for other phases)
   double inscribedRadiusMm = 0;

@@ -49,7 +49,6 @@ ChamberSeedFinder::ChamberSeedFinder(const Volume& volume) {
   const std::vector<float> D = DistanceTransform::compute(mask, dims, spacing);
   std::vector<std::int32_t> label(mask.size(), 0);
   std::vector<std::size_t> stack;
-  const double voxelMl = spacing[0] * spacing[1] * spacing[2] / 1000;
   auto at = [&](int i, int j, int k) {
     return (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
   };
@@ -63,7 +62,6 @@ ChamberSeedFinder::ChamberSeedFinder(const Volume& volume) {
     while (!stack.empty()) {
       const std::size_t m = stack.back();
       stack.pop_back();
-      pool.volumeMl += voxelMl;
       if (D[m] > D[best]) best = m;
       const int i = static_cast<int>(m % dims[0]), j = static_cast<int>((m / dims[0]) % dims[1]),
                 k = static_cast<int>(m / (static_cast<std::size_t>(dims[0]) * dims[1]));

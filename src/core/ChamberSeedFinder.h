@@ -19,7 +19,6 @@ namespace cardio {
 struct BloodPoolCandidate {
   Vec3 centreMm{0, 0, 0};
   double radiusMm = 0;  // largest inscribed ball
-  double volumeMl = 0;
   bool touchesEdge = false;
 };
 

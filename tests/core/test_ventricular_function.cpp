@@ -44,6 +44,12 @@ TEST(VentricularFunction, PhantomSweepWithAutomaticSeeds) {
       ASSERT_TRUE(seed) << spec << " " << chamber;
       EXPECT_TRUE(phantom.anatomy(0).chamber(chamber).cavity.contains(*seed))
           << spec << ": the " << chamber << " seed is not in the " << chamber;
+      if (chamber == "LV") {  // the LV cavity's widest ball at end-diastole: radius 25 mm
+        double widest = 0;
+        for (const auto& pool : finder.pools())
+          if (!pool.touchesEdge) widest = std::max(widest, pool.radiusMm);
+        EXPECT_NEAR(widest, 25, 2.5) << spec;
+      }
       const ChamberFunction f = VentricularFunction::measure(series, *seed);
       expectMatchesTruth(f, truth.chamberMl.at(chamber), spec + " " + chamber);
       EXPECT_EQ(f.phaseEd, 0u);
