@@ -1,14 +1,12 @@
 #include "core/HeartPhantom.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <thread>
 
 #include "core/KeyValueList.h"
+#include "core/ParallelFor.h"
 #include "core/PhantomVoxeliser.h"
 
 namespace cardio {
@@ -99,20 +97,6 @@ std::pair<double, double> gaussianPair(std::uint64_t key) {
       return {u * f, v * f};
     }
   }
-}
-
-// Runs task(0 .. count - 1) on every core; each task writes its own part of the output, so the
-// result does not depend on scheduling.
-void parallelFor(long count, const std::function<void(long)>& task) {
-  std::atomic<long> next{0};
-  auto work = [&] {
-    for (long t = next++; t < count; t = next++) task(t);
-  };
-  const unsigned n = std::max(1u, std::min(std::thread::hardware_concurrency(), 64u));
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < n; ++i) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
 }
 
 }  // namespace
