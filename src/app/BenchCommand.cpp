@@ -13,23 +13,28 @@
 #include "bench/BenchmarkPlot.h"
 #include "bench/CineBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
+#include "bench/MatchedError.h"
 #include "bench/RaycastBenchmark.h"
 
 namespace cardio {
 namespace {
 
-constexpr double kMatchedRmse = 1.0;  // 1/255: the matched-error bound
-
 const char* kUsage =
     "usage: cardio4d bench [--suite raycast|quick] [--json] [--plot FILE.png]\n"
     "                      [--size WxH] [--views N] [--repeats N] [--steps a,b,...]\n"
     "                      [--mappers a,b,...] [--presets a,b,...] [--datasets name=INPUT;...]\n"
-    "                      [--head PATH] [--from RUN.jsonl]\n"
+    "                      [--head PATH] [--jitter on|off] [--ert OPACITY] [--from RUN.jsonl]\n"
     "Sweeps every mapper over the sampling step on the same data and camera orbit, measures\n"
     "each image against the converged reference and prints ms, fps, RMSE, max and PSNR\n"
-    "(0..255 scale), then per data set each mapper's fastest setting with RMSE <= 1/255 and\n"
-    "the fps ratios hwrc/vtk-gpu and softrc/vtk-cpu at that matched error. --from re-reads\n"
-    "the records of an earlier --json run (summary and plot without re-measuring).\n"
+    "(0..255 scale) with the jitter and early termination each mapper ran with (the same for\n"
+    "every mapper with the knob: jitter on, ERT 1-1/255 as VTK 9.1's GPU mapper has fixed),\n"
+    "then bisects the step of each mapper around RMSE = 1/255 (rows marked 'search') and\n"
+    "prints, per data set, each mapper's fps at that error (log fps against log RMSE between\n"
+    "the bracketing steps) and the ratios hwrc/vtk-gpu and softrc/vtk-cpu at equal error; a\n"
+    "mapper that never gets to 1/255 'does not reach' it and the pair is compared at the\n"
+    "tightest error both reach. --suite quick is a smoke run (one view, 128x128, the mappers\n"
+    "that reach the bound). --from re-reads the records of an earlier --json run (summary and\n"
+    "plot without re-measuring). The median of --repeats N frames is a true median.\n"
     "--suite 4d [--size WxH] [--frames N] [--large] [--datasets name=INPUT;...] [--plot F]:\n"
     "static (one phase) against dynamic (a new phase per frame) fps over the same orbit, for\n"
     "hwrc resident, streaming (a ring filled ahead through pixel buffers), interpolated (two\n"
@@ -68,6 +73,19 @@ void applyOverrides(const ArgParser& args, RaycastSuiteConfig& c) {
       if (!(c.steps.back() > 0)) throw UsageError("--steps must be positive");
     }
   }
+  if (auto j = args.value("jitter")) {
+    if (*j != "on" && *j != "off") throw UsageError("--jitter expects on or off, got '" + *j + "'");
+    c.jitter = *j == "on";
+  }
+  if (auto e = args.value("ert")) {
+    try {
+      c.earlyTermination = std::stod(*e);
+    } catch (const std::exception&) {
+      c.earlyTermination = -1;
+    }
+    if (!(c.earlyTermination > 0 && c.earlyTermination <= 1))
+      throw UsageError("--ert expects an opacity in (0, 1], got '" + *e + "'");
+  }
   if (auto m = args.value("mappers")) c.mappers = splitList(*m, ',');
   if (auto p = args.value("presets")) c.presets = splitList(*p, ',');
   if (auto d = args.value("datasets")) {
@@ -81,60 +99,82 @@ void applyOverrides(const ArgParser& args, RaycastSuiteConfig& c) {
 }
 
 void printRow(const BenchmarkRecord& r) {
-  std::printf("%-20s %-8s %6.3g %9.2f %8.2f %7.3f %7.2f %6.1f\n", r.dataset.c_str(),
-              r.mapper.c_str(), r.step, r.ms, r.fps(), r.rmse, r.maxErr, r.psnr);
+  std::printf("%-20s %-8s %6.3g %9.2f %8.2f %7.3f %7.2f %6.1f %-6s %6.4f%s\n", r.dataset.c_str(),
+              r.mapper.c_str(), r.step, r.ms, r.fps(), r.rmse, r.maxErr, r.psnr, r.jitter.c_str(),
+              r.earlyTermination, r.search ? "  search" : "");
   std::fflush(stdout);
 }
 
+nlohmann::json pointJson(const MatchedPoint& p) {
+  return {{"step", p.step},
+          {"fps", p.fps},
+          {"rmse", p.rmse},
+          {"max_err", p.maxErr},
+          {"bracketed", p.bracketed}};
+}
+
 nlohmann::json summaryOf(const std::vector<BenchmarkRecord>& records, const std::string& dataset,
-                         const std::string& suite) {
-  nlohmann::json s = {
-      {"suite", suite}, {"dataset", dataset}, {"summary", true}, {"rmse_limit", kMatchedRmse}};
+                         const RaycastSuiteConfig& config, const std::string& suite) {
+  nlohmann::json s = {{"suite", suite},
+                      {"dataset", dataset},
+                      {"summary", true},
+                      {"rmse_limit", config.rmseBound},
+                      {"interpolation", "log fps against log rmse between bracketing steps"}};
   std::map<std::string, bool> seen;
   for (const auto& r : records)
     if (r.dataset == dataset && !seen[r.mapper]) {
       seen[r.mapper] = true;
-      const auto best = fastestWithin(records, dataset, r.mapper, kMatchedRmse);
-      s["fastest"][r.mapper] = best ? nlohmann::json{{"step", best->step},
-                                                     {"fps", best->fps()},
-                                                     {"rmse", best->rmse},
-                                                     {"max_err", best->maxErr}}
-                                    : nlohmann::json(nullptr);
+      const auto p = pointAtError(records, dataset, r.mapper, config.rmseBound);
+      nlohmann::json m = p ? pointJson(*p) : nlohmann::json{{"reaches", false}};
+      m["floor_rmse"] = *errorFloor(records, dataset, r.mapper);
+      m["jitter"] = r.jitter;
+      m["ert"] = r.earlyTermination;
+      s["at_bound"][r.mapper] = m;
     }
-  // Ratios at the matched-error bound, or at the tightest error both mappers reach.
-  auto ratio = [&](const char* key, const char* a, const char* b) {
-    const auto bound = commonRmseBound(records, dataset, a, b, kMatchedRmse);
-    const auto v = bound ? matchedErrorRatio(records, dataset, a, b, *bound) : std::nullopt;
-    s[std::string("ratio_") + key] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-    s[std::string("matched_rmse_") + key] =
-        bound ? nlohmann::json(*bound) : nlohmann::json(nullptr);
-  };
-  ratio("hwrc_vs_vtk_gpu", "hwrc", "vtk-gpu");
-  ratio("softrc_vs_vtk_cpu", "softrc", "vtk-cpu");
+  for (const auto& [a, b] : config.pairs) {
+    const auto m = matchedRatio(records, dataset, a, b, config.rmseBound);
+    if (!m) continue;
+    const std::string key = a + "_vs_" + b;
+    s["ratio_" + key] = m->ratio;
+    s["matched_rmse_" + key] = m->rmse;
+    s["not_reaching_" + key] = m->notReaching;
+    s["points_" + key] = {{a, pointJson(m->pointA)}, {b, pointJson(m->pointB)}};
+  }
   return s;
 }
 
-void printSummary(const nlohmann::json& s) {
-  std::printf("\n%s: fastest setting with RMSE <= %.1f/255\n",
-              s["dataset"].get<std::string>().c_str(), kMatchedRmse);
-  for (const auto& [mapper, best] : s["fastest"].items()) {
-    if (best.is_null())
-      std::printf("  %-8s never within the bound\n", mapper.c_str());
+void printSummary(const nlohmann::json& s, const RaycastSuiteConfig& config) {
+  const double bound = s["rmse_limit"].get<double>();
+  std::printf(
+      "\n%s: each mapper at RMSE = %.2f/255 (log fps against log RMSE between the\n"
+      "bracketing steps, after bisection on the step)\n",
+      s["dataset"].get<std::string>().c_str(), bound);
+  for (const auto& [mapper, p] : s["at_bound"].items()) {
+    if (!p.contains("fps"))
+      std::printf("  %-8s does not reach %.2f/255 (floor %.3f)", mapper.c_str(), bound,
+                  p["floor_rmse"].get<double>());
     else
-      std::printf("  %-8s step %-6.3g %8.2f fps  rmse %.3f  max %.2f\n", mapper.c_str(),
-                  best["step"].get<double>(), best["fps"].get<double>(), best["rmse"].get<double>(),
-                  best["max_err"].get<double>());
+      std::printf("  %-8s step %-6.3g %8.2f fps  rmse %.3f  max %.2f", mapper.c_str(),
+                  p["step"].get<double>(), p["fps"].get<double>(), p["rmse"].get<double>(),
+                  p["max_err"].get<double>());
+    std::printf("  [jitter %s, ert %.4f]\n", p["jitter"].get<std::string>().c_str(),
+                p["ert"].get<double>());
   }
-  auto show = [&](const char* key, const char* label) {
-    const std::string r = std::string("ratio_") + key, m = std::string("matched_rmse_") + key;
-    if (s[r].is_null())
-      std::printf("  %s: n/a\n", label);
-    else
-      std::printf("  %s at RMSE <= %.2f/255: %.2fx\n", label, s[m].get<double>(),
-                  s[r].get<double>());
-  };
-  show("hwrc_vs_vtk_gpu", "hwrc / vtk-gpu");
-  show("softrc_vs_vtk_cpu", "softrc / vtk-cpu");
+  for (const auto& [a, b] : config.pairs) {
+    const std::string key = a + "_vs_" + b;
+    if (!s.contains("ratio_" + key)) {
+      std::printf("  %s / %s: n/a\n", a.c_str(), b.c_str());
+      continue;
+    }
+    const auto& pts = s["points_" + key];
+    std::string note;
+    for (const auto& m : s["not_reaching_" + key]) note += m.get<std::string>() + " ";
+    std::printf("  %s / %s at RMSE %.2f/255: %.2fx  (max %s %.1f, %s %.1f)%s%s\n", a.c_str(),
+                b.c_str(), s["matched_rmse_" + key].get<double>(), s["ratio_" + key].get<double>(),
+                a.c_str(), pts[a]["max_err"].get<double>(), b.c_str(),
+                pts[b]["max_err"].get<double>(),
+                note.empty() ? "" : "; does not reach the bound: ", note.c_str());
+  }
 }
 
 // The plot of data set d: `path` itself for the first, PATH-<name>.png for the others.
@@ -146,8 +186,12 @@ std::string plotFile(const std::string& path, std::size_t d, std::string name) {
   return path.substr(0, dot) + "-" + name + (dot == std::string::npos ? "" : path.substr(dot));
 }
 
-void writePlots(const std::vector<BenchmarkRecord>& records, const std::vector<std::string>& sets,
+void writePlots(std::vector<BenchmarkRecord> records, const std::vector<std::string>& sets,
                 const std::string& path, const std::string& suite) {
+  // Coarse to fine, so the search's steps sit on each mapper's line in order.
+  std::stable_sort(
+      records.begin(), records.end(),
+      [](const BenchmarkRecord& a, const BenchmarkRecord& b) { return a.step > b.step; });
   for (std::size_t d = 0; d < sets.size(); ++d) {
     std::map<std::string, PlotSeries> byMapper;
     for (const auto& r : records)
@@ -200,6 +244,7 @@ nlohmann::json cineJson(const CineRecord& r) {
           {"uploads", r.uploads},
           {"uploads_total", r.uploadsTotal},
           {"gpu_bytes", r.gpuBytes},
+          {"resident_growth_bytes", r.residentGrowth},
           {"residency", r.residency},
           {"prefetched_uploads", r.prefetchedUploads},
           {"empty_blocks", r.emptyBlocks},
@@ -213,6 +258,15 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
           {"summary", true},
           {"ratio_dynamic_vs_static_hwrc", s.dynamicVsStaticHwrc},
           {"ratio_hwrc_vs_vtk_swap_dynamic", s.hwrcVsVtkSwapDynamic},
+          {"ratio_hwrc_vs_vtk_visibility_dynamic", s.hwrcVsVtkVisibilityDynamic},
+          {"gpu_bytes",
+           {{"hwrc", s.gpuBytesHwrc},
+            {"vtk-swap", s.gpuBytesVtkSwap},
+            {"vtk-visibility", s.gpuBytesVtkVisibility}}},
+          {"resident_growth_bytes",
+           {{"hwrc", s.residentHwrc},
+            {"vtk-swap", s.residentVtkSwap},
+            {"vtk-visibility", s.residentVtkVisibility}}},
           {"ratio_dynamic_vs_static_streaming", s.dynamicVsStaticStreaming},
           {"ratio_prefetch_vs_sync_streaming_dynamic", s.prefetchVsSyncStreamingDynamic},
           {"ratio_interpolated_vs_nearest_dynamic", s.interpolatedVsNearestDynamic},
@@ -220,9 +274,10 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
 }
 
 void printCineRow(const CineRecord& r) {
-  std::printf("%-12s %-19s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %6.3f %6.2f", r.dataset.c_str(),
-              r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(), r.msUpload, r.uploads,
-              r.gpuBytes / 1048576.0, r.emptyBlocks, r.rmseVsReference);
+  std::printf("%-12s %-19s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %8.1f %6.3f %6.2f",
+              r.dataset.c_str(), r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(),
+              r.msUpload, r.uploads, r.gpuBytes / 1048576.0, r.residentGrowth / 1048576.0,
+              r.emptyBlocks, r.rmseVsReference);
   if (r.rmseVsUnionGrid >= 0) std::printf("  rmse vs union grid %.3f", r.rmseVsUnionGrid);
   std::printf("\n");
   std::fflush(stdout);
@@ -230,11 +285,18 @@ void printCineRow(const CineRecord& r) {
 
 void printCineSummary(const CineSummary& s) {
   std::printf(
-      "\n%s: dynamic/static hwrc %.2fx, hwrc/vtk-swap dynamic %.2fx, "
-      "dynamic/static streaming %.2fx, streaming prefetched/synchronous dynamic %.2fx, "
+      "\n%s: dynamic/static hwrc %.2fx, hwrc/vtk-swap dynamic %.2fx, hwrc/vtk-visibility dynamic "
+      "%.2fx, dynamic/static streaming %.2fx, streaming prefetched/synchronous dynamic %.2fx, "
       "interpolated/nearest dynamic %.2fx, phase grid/union grid dynamic %.2fx\n",
-      s.dataset.c_str(), s.dynamicVsStaticHwrc, s.hwrcVsVtkSwapDynamic, s.dynamicVsStaticStreaming,
-      s.prefetchVsSyncStreamingDynamic, s.interpolatedVsNearestDynamic, s.phaseGridVsUnionDynamic);
+      s.dataset.c_str(), s.dynamicVsStaticHwrc, s.hwrcVsVtkSwapDynamic,
+      s.hwrcVsVtkVisibilityDynamic, s.dynamicVsStaticStreaming, s.prefetchVsSyncStreamingDynamic,
+      s.interpolatedVsNearestDynamic, s.phaseGridVsUnionDynamic);
+  const double mib = 1048576.0;
+  std::printf(
+      "  memory (textures MiB / resident growth MiB): hwrc %.1f / %.1f, vtk-swap %.1f / "
+      "%.1f, vtk-visibility %.1f / %.1f\n",
+      s.gpuBytesHwrc / mib, s.residentHwrc / mib, s.gpuBytesVtkSwap / mib, s.residentVtkSwap / mib,
+      s.gpuBytesVtkVisibility / mib, s.residentVtkVisibility / mib);
 }
 
 // Per data set, static and dynamic fps of every mapper side by side.
@@ -267,8 +329,9 @@ int runCineBench(const ArgParser& args, bool json) {
   CineSuiteConfig config = CineSuiteConfig::standard(args.has("large"));
   applyCineOverrides(args, config);
   if (!json)
-    std::printf("%-12s %-19s %-8s %6s %9s %8s %9s %7s %10s %6s %6s\n", "dataset", "mapper", "mode",
-                "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "empty", "rmse");
+    std::printf("%-12s %-19s %-8s %6s %9s %8s %9s %7s %10s %8s %6s %6s\n", "dataset", "mapper",
+                "mode", "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "rss_MiB",
+                "empty", "rmse");
   const auto records = runCineSuite(
       config,
       [&](const CineRecord& r) {
@@ -354,7 +417,7 @@ int runInterpolationBench(const ArgParser& args, bool json) {
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head", "from", "frames", "phantom", "phases"},
+                        "datasets", "head", "from", "frames", "phantom", "phases", "jitter", "ert"},
                        {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;
@@ -370,16 +433,17 @@ int runBench(const std::vector<std::string>& argv) {
       printRow(r);
   };
   if (!json)
-    std::printf("%-20s %-8s %6s %9s %8s %7s %7s %6s\n", "dataset", "mapper", "step", "ms", "fps",
-                "rmse", "max", "psnr");
+    std::printf("%-20s %-8s %6s %9s %8s %7s %7s %6s %-6s %6s\n", "dataset", "mapper", "step", "ms",
+                "fps", "rmse", "max", "psnr", "jitter", "ert");
   std::vector<BenchmarkRecord> records;
   std::string suite = args.value("suite", "raycast");
+  RaycastSuiteConfig config;
   if (auto from = args.value("from")) {
     records = readBenchmarkRecords(*from);
     if (!records.empty()) suite = records.front().suite;
+    if (suite == "quick") config = RaycastSuiteConfig::quick();
     for (const auto& r : records) emit(r);
   } else {
-    RaycastSuiteConfig config;
     if (suite == "quick")
       config = RaycastSuiteConfig::quick();
     else if (suite == "raycast")
@@ -394,11 +458,11 @@ int runBench(const std::vector<std::string>& argv) {
   for (const auto& r : records)
     if (std::find(sets.begin(), sets.end(), r.dataset) == sets.end()) sets.push_back(r.dataset);
   for (const auto& d : sets) {
-    const auto s = summaryOf(records, d, suite);
+    const auto s = summaryOf(records, d, config, suite);
     if (json)
       std::cout << s.dump() << std::endl;
     else
-      printSummary(s);
+      printSummary(s, config);
   }
   if (auto plot = args.value("plot")) writePlots(records, sets, *plot, suite);
   return 0;

@@ -18,7 +18,9 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include "bench/ResidentMemory.h"
 #include "core/ImageError.h"
+#include "core/Median.h"
 #include "core/PhaseSeries.h"
 #include "core/TemporalBlend.h"
 #include "io/SeriesLoader.h"
@@ -53,12 +55,6 @@ struct CineData {
   std::size_t phaseBytes = 0;
   int phases() const { return static_cast<int>(series->size()); }
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // One off-screen window per run, so no run inherits another's GPU state.
 struct CineWindow {
@@ -109,6 +105,10 @@ double rmse(const std::vector<unsigned char>& a, const std::vector<unsigned char
   return std::sqrt(sum / a.size());
 }
 
+long long growthSince(std::size_t before) {
+  return static_cast<long long>(residentBytes()) - static_cast<long long>(before);
+}
+
 CineRecord baseRecord(const CineData& data, const CineSuiteConfig& config, const char* mapper,
                       bool dynamic) {
   CineRecord r;
@@ -133,6 +133,7 @@ struct HwrcVariant {
 
 CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const HwrcVariant& variant,
                    bool dynamic) {
+  const std::size_t residentBefore = residentBytes();
   CineWindow w(config);
   vtkNew<vtkCardiacRaycastMapper> mapper;
   mapper->SetTransferFunction(data.tf);
@@ -173,6 +174,7 @@ CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const Hw
   r.prefetchedUploads = mapper->GetPrefetchedUploadCount();
   r.emptyBlocks = (emptySum + mapper->GetEmptyBlockFraction()) / config.frames;
   r.lastFrame = pixels(w, config);
+  r.residentGrowth = growthSince(residentBefore);
   return r;
 }
 
@@ -188,6 +190,7 @@ void configureVtkMapper(vtkGPUVolumeRayCastMapper* mapper, const CineData& data,
 
 // How VTK users animate 4D: one mapper whose input is swapped to the phase shown.
 CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool dynamic) {
+  const std::size_t residentBefore = residentBytes();
   CineWindow w(config);
   vtkNew<vtkGPUVolumeRayCastMapper> mapper;
   configureVtkMapper(mapper, data, config);
@@ -206,12 +209,14 @@ CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool 
   r.uploadsTotal = r.uploads;
   r.gpuBytes = data.phaseBytes;
   r.lastFrame = pixels(w, config);
+  r.residentGrowth = growthSince(residentBefore);
   return r;
 }
 
 // The other VTK way: a mapper and volume per phase, only the phase shown visible. Every phase is
 // drawn once before the orbit so that all of them are on the GPU when it is timed.
 CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config) {
+  const std::size_t residentBefore = residentBytes();
   CineWindow w(config);
   std::vector<vtkSmartPointer<vtkVolume>> volumes;
   for (const auto& image : data.images) {
@@ -238,6 +243,7 @@ CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config)
   r.uploadsTotal = data.phases();
   r.gpuBytes = data.phaseBytes * data.phases();
   r.lastFrame = pixels(w, config);
+  r.residentGrowth = growthSince(residentBefore);
   return r;
 }
 
@@ -385,6 +391,20 @@ CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::str
   s.dataset = dataset;
   s.dynamicVsStaticHwrc = ratio(fps("hwrc", "dynamic"), fps("hwrc", "static"));
   s.hwrcVsVtkSwapDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-swap", "dynamic"));
+  s.hwrcVsVtkVisibilityDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-visibility", "dynamic"));
+  for (const auto& r : records) {
+    if (r.dataset != dataset || r.mode != "dynamic") continue;
+    if (r.mapper == "hwrc") {
+      s.gpuBytesHwrc = r.gpuBytes;
+      s.residentHwrc = r.residentGrowth;
+    } else if (r.mapper == "vtk-swap") {
+      s.gpuBytesVtkSwap = r.gpuBytes;
+      s.residentVtkSwap = r.residentGrowth;
+    } else if (r.mapper == "vtk-visibility") {
+      s.gpuBytesVtkVisibility = r.gpuBytes;
+      s.residentVtkVisibility = r.residentGrowth;
+    }
+  }
   s.dynamicVsStaticStreaming =
       ratio(fps("hwrc-streaming", "dynamic"), fps("hwrc-streaming", "static"));
   s.prefetchVsSyncStreamingDynamic =

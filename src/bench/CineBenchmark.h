@@ -43,7 +43,12 @@ struct CineRecord {
   double msUpload = 0;   // dynamic ms minus the same mapper's static ms (0 for static rows)
   int uploads = 0;       // during the timed frames: hwrc 3D texture uploads, vtk-swap input swaps
   int uploadsTotal = 0;  // hwrc: GetVolumeUploadCount() after the run; vtk: uploads
-  std::size_t gpuBytes = 0;     // hwrc: GetPhaseTextureBytes(); vtk: bytes of the images it holds
+  std::size_t gpuBytes =
+      0;  // hwrc: GetPhaseTextureBytes(); vtk: int16 bytes of the phases it holds
+  // Growth of the process's resident memory from before the window was made to after the timed
+  // orbit: on llvmpipe, the textures and per-mapper state (transfer-function tables, depth
+  // texture, shader state) the idiom holds, plus the window's own buffers. May be negative.
+  long long residentGrowth = 0;
   std::string residency;        // hwrc: GetPhaseResidency()
   int prefetchedUploads = 0;    // hwrc: of uploadsTotal, those from pixel buffers filled ahead
   double emptyBlocks = 0;       // hwrc: mean fraction of blocks the skip grid marked empty
@@ -61,6 +66,10 @@ struct CineSummary {
   std::string dataset;
   double dynamicVsStaticHwrc = 0;
   double hwrcVsVtkSwapDynamic = 0;
+  double hwrcVsVtkVisibilityDynamic = 0;  // the informed VTK idiom: one mapper per phase
+  // Per idiom (hwrc resident, vtk-swap, vtk-visibility): texture bytes and resident growth.
+  std::size_t gpuBytesHwrc = 0, gpuBytesVtkSwap = 0, gpuBytesVtkVisibility = 0;
+  long long residentHwrc = 0, residentVtkSwap = 0, residentVtkVisibility = 0;
   double dynamicVsStaticStreaming = 0;
   double prefetchVsSyncStreamingDynamic = 0;  // hwrc-streaming / hwrc-streaming-sync, dynamic
   double interpolatedVsNearestDynamic = 0;    // hwrc-interpolated dynamic / hwrc dynamic

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
+#include "bench/MatchedError.h"
 #include "core/ImageError.h"
+#include "core/Median.h"
 #include "io/SeriesLoader.h"
 #include "render/OffscreenRender.h"
 
@@ -15,11 +16,15 @@ namespace cardio {
 RaycastSuiteConfig RaycastSuiteConfig::quick() {
   RaycastSuiteConfig c;
   c.suite = "quick";
-  c.datasets = {{"phantom64", "phantom:size=64,phases=1"}};
+  // A smoke run: the default phantom at one view and 128x128, where hwrc, softrc, vtk-gpu and
+  // 3dtm all reach 1/255 (vtk-cpu does not on any phantom: its floor is 7-23/255).
+  c.datasets = {{"phantom", "phantom:phases=1"}};
   c.presets = {"cardiac"};
-  c.steps = {2, 1, 0.5};
+  c.mappers = {"hwrc", "softrc", "vtk-gpu", "3dtm"};
+  c.pairs = {{"hwrc", "vtk-gpu"}};
+  c.steps = {1, 0.5, 0.25, 0.125};
   c.width = c.height = 128;
-  c.views = 2;
+  c.views = 1;
   c.repeats = 1;
   return c;
 }
@@ -45,12 +50,6 @@ std::vector<ViewSpec> orbit(int views) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::vector<std::string> benchmarkedMappers(const RaycastSuiteConfig& config) {
   if (!config.mappers.empty()) return config.mappers;
   std::vector<std::string> names;
@@ -62,7 +61,7 @@ std::vector<std::string> benchmarkedMappers(const RaycastSuiteConfig& config) {
 // One mapper at one step over the whole orbit, measured against the per-view references.
 BenchmarkRecord measure(const Volume& volume, const TransferFunction& tf,
                         const std::vector<ViewSpec>& views, const std::vector<RgbaImage>& refs,
-                        RenderRequest request) {
+                        const RaycastSuiteConfig& config, RenderRequest request) {
   std::vector<double> ms;
   double sumSq = 0, maxErr = 0;
   std::size_t pixels = 0;
@@ -76,7 +75,7 @@ BenchmarkRecord measure(const Volume& volume, const TransferFunction& tf,
     pixels += e.pixels;
     maxErr = std::max(maxErr, e.maxAbs);
   }
-  BenchmarkRecord r;
+  BenchmarkRecord r = mapperSettings(request.mapper, config);
   r.mapper = request.mapper;
   r.step = request.step;
   r.width = request.width;
@@ -88,7 +87,85 @@ BenchmarkRecord measure(const Volume& volume, const TransferFunction& tf,
   return r;
 }
 
+// The steps each mapper is measured at, and what every measurement is checked against.
+class SuiteRun {
+ public:
+  SuiteRun(const RaycastSuiteConfig& config, const std::string& name, const Volume& volume,
+           const TransferFunction& tf, const std::vector<ViewSpec>& views,
+           const std::vector<RgbaImage>& refs,
+           const std::function<void(const BenchmarkRecord&)>& onRecord,
+           const std::function<void(const std::string&)>& progress,
+           std::vector<BenchmarkRecord>& records)
+      : config_(config),
+        name_(name),
+        volume_(volume),
+        tf_(tf),
+        views_(views),
+        refs_(refs),
+        onRecord_(onRecord),
+        progress_(progress),
+        records_(records) {}
+
+  void measureAt(const std::string& mapper, double step, bool search) {
+    RenderRequest request;
+    request.width = config_.width;
+    request.height = config_.height;
+    request.repeats = config_.repeats;
+    request.jitter = config_.jitter;
+    request.earlyTermination = config_.earlyTermination;
+    request.mapper = mapper;
+    request.step = step;
+    progress_(name_ + ": " + mapper + (search ? " search step " : " step ") + std::to_string(step));
+    BenchmarkRecord r = measure(volume_, tf_, views_, refs_, config_, request);
+    r.suite = config_.suite;
+    r.dataset = name_;
+    r.preset = name_.substr(name_.rfind('/') + 1);
+    r.search = search;
+    onRecord_(r);
+    records_.push_back(r);
+  }
+
+  // Bisection in log step between the coarsest step within `bound` and the next coarser one.
+  void search(const std::string& mapper, double bound) {
+    for (int i = 0; i < config_.searchSteps; ++i) {
+      const auto bracket = bracketError(records_, name_, mapper, bound);
+      if (!bracket || !bracket->outside) return;
+      measureAt(mapper, std::sqrt(bracket->within.step * bracket->outside->step), true);
+    }
+  }
+
+ private:
+  const RaycastSuiteConfig& config_;
+  const std::string name_;
+  const Volume& volume_;
+  const TransferFunction& tf_;
+  const std::vector<ViewSpec>& views_;
+  const std::vector<RgbaImage>& refs_;
+  const std::function<void(const BenchmarkRecord&)>& onRecord_;
+  const std::function<void(const std::string&)>& progress_;
+  std::vector<BenchmarkRecord>& records_;
+};
+
 }  // namespace
+
+BenchmarkRecord mapperSettings(const std::string& mapper, const RaycastSuiteConfig& config) {
+  BenchmarkRecord r;
+  r.jitter = config.jitter ? "on" : "off";
+  r.earlyTermination = config.earlyTermination;
+  if (mapper == "vtk-gpu") {
+    r.earlyTermination = 1.0 - 1.0 / 255.0;  // fixed in VTK 9.1's shader
+  } else if (mapper == "vtk-cpu") {
+    r.jitter = "none";
+    r.earlyTermination = 1.0 - 255.0 / 32767.0;  // fixed: remaining opacity < 0xff of 15 bits
+  } else if (mapper == "3dtm") {
+    r.jitter = "none";  // slices are not jittered; every slice is blended
+    r.earlyTermination = 1.0;
+  } else if (mapper == "reference") {
+    r.jitter = "off";
+    r.earlyTermination = 1.0;
+  }
+  return r;
+}
 
 std::vector<BenchmarkRecord> runRaycastSuite(
     const RaycastSuiteConfig& config, const std::function<void(const BenchmarkRecord&)>& onRecord,
@@ -104,30 +181,30 @@ std::vector<BenchmarkRecord> runRaycastSuite(
     const Volume& volume = series.phase(0).volume;
     for (const auto& preset : config.presets) {
       const TransferFunction tf = TransferFunction::preset(preset);
+      const std::string name = dataset.name + "/" + preset;
       RenderRequest request;
       request.width = config.width;
       request.height = config.height;
-      request.repeats = config.repeats;
       request.mapper = "reference";
       std::vector<RgbaImage> refs;
       for (const auto& view : views) {
-        progress(dataset.name + "/" + preset + ": reference view " +
-                 std::to_string(refs.size() + 1) + "/" + std::to_string(views.size()));
+        progress(name + ": reference view " + std::to_string(refs.size() + 1) + "/" +
+                 std::to_string(views.size()));
         request.view = view;
         refs.push_back(renderImage(volume, tf, request));
       }
+      SuiteRun run(config, name, volume, tf, views, refs, onRecord, progress, records);
       for (const auto& mapper : mappers)
-        for (double step : config.steps) {
-          request.mapper = mapper;
-          request.step = step;
-          progress(dataset.name + "/" + preset + ": " + mapper + " step " + std::to_string(step));
-          BenchmarkRecord r = measure(volume, tf, views, refs, request);
-          r.suite = config.suite;
-          r.dataset = dataset.name + "/" + preset;
-          r.preset = preset;
-          onRecord(r);
-          records.push_back(r);
-        }
+        for (double step : config.steps) run.measureAt(mapper, step, false);
+      for (const auto& mapper : mappers) run.search(mapper, config.rmseBound);
+      // A pair with a mapper that never reaches the bound is compared at the tightest error
+      // both reach: search both there too.
+      for (const auto& [a, b] : config.pairs) {
+        const auto error = comparisonError(records, name, a, b, config.rmseBound);
+        if (!error || *error == config.rmseBound) continue;
+        run.search(a, *error);
+        run.search(b, *error);
+      }
     }
   }
   return records;

@@ -20,6 +20,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include "core/Median.h"
 #include "io/VtkImageConversion.h"
 #include "render/FloatTarget.h"
 #include "render/VtkVolumeProperty.h"
@@ -41,8 +42,7 @@ double medianMilliseconds(int repeats, Render render) {
     render();
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
+  return median(ms);
 }
 
 RenderResult renderSoftware(const Volume& volume, const TransferFunction& tf,
@@ -176,7 +176,7 @@ RenderResult renderVtkGpu(const Volume& volume, const TransferFunction& tf,
   mapper->SetAutoAdjustSampleDistances(0);
   mapper->SetLockSampleDistanceToInputSpacing(0);
   mapper->SetSampleDistance(stepMm(volume, request));
-  mapper->SetUseJittering(0);
+  mapper->SetUseJittering(request.jitter);  // VTK 9.1 ends rays at a fixed 1 - 1/255
   return renderWithVtk(volume, tf, request, mapper, false);
 }
 

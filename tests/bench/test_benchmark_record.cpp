@@ -21,21 +21,6 @@ static BenchmarkRecord rec(const std::string& mapper, double step, double ms, do
   return r;
 }
 
-TEST(BenchmarkRecord, FastestWithinIgnoresSettingsOverTheErrorBound) {
-  const std::vector<BenchmarkRecord> rs = {rec("hwrc", 2, 5, 3.0), rec("hwrc", 1, 10, 0.9),
-                                           rec("hwrc", 0.5, 20, 0.4), rec("vtk-gpu", 1, 12, 1.5),
-                                           rec("vtk-gpu", 0.5, 30, 0.8)};
-  const auto best = fastestWithin(rs, "phantom", "hwrc", 1.0);
-  ASSERT_TRUE(best);
-  EXPECT_DOUBLE_EQ(best->step, 1);
-  // hwrc at 10 ms vs vtk-gpu at 30 ms (its 12 ms setting misses the bound): 3x at matched error.
-  const auto ratio = matchedErrorRatio(rs, "phantom", "hwrc", "vtk-gpu", 1.0);
-  ASSERT_TRUE(ratio);
-  EXPECT_DOUBLE_EQ(*ratio, 3.0);
-  EXPECT_FALSE(matchedErrorRatio(rs, "phantom", "hwrc", "vtk-gpu", 0.1));
-  EXPECT_FALSE(fastestWithin(rs, "head", "hwrc", 1.0));
-}
-
 TEST(BenchmarkRecord, JsonCarriesTheContractKeys) {
   BenchmarkRecord r = rec("softrc", 0.5, 40, 0.3);
   r.width = r.height = 800;
@@ -47,22 +32,14 @@ TEST(BenchmarkRecord, JsonCarriesTheContractKeys) {
   EXPECT_EQ(j["size"], "800x800");
 }
 
-TEST(BenchmarkRecord, CommonBoundFallsBackToTheErrorBothReach) {
-  const std::vector<BenchmarkRecord> rs = {rec("softrc", 2, 50, 7.1), rec("softrc", 0.5, 200, 0.9),
-                                           rec("vtk-cpu", 1, 40, 9.0),
-                                           rec("vtk-cpu", 0.25, 100, 7.6)};
-  EXPECT_DOUBLE_EQ(*commonRmseBound(rs, "phantom", "softrc", "vtk-cpu", 1.0), 7.6);
-  // At 7.6 softrc's step 2 (50 ms) beats vtk-cpu's step 0.25 (100 ms): 2x at matched error.
-  EXPECT_DOUBLE_EQ(*matchedErrorRatio(rs, "phantom", "softrc", "vtk-cpu", 7.6), 2.0);
-  EXPECT_DOUBLE_EQ(*commonRmseBound(rs, "phantom", "softrc", "vtk-cpu", 8.0), 8.0);
-  EXPECT_FALSE(commonRmseBound(rs, "phantom", "softrc", "hwrc", 1.0));
-}
-
 TEST(BenchmarkRecord, RecordsReadBackFromAJsonRunSkippingSummaries) {
   const auto path = std::filesystem::temp_directory_path() / "cardio4d_bench_records.jsonl";
   BenchmarkRecord r = rec("hwrc", 0.5, 20, 0.4);
   r.width = 800;
   r.height = 600;
+  r.jitter = "on";
+  r.earlyTermination = 0.99;
+  r.search = true;
   {
     std::ofstream out(path);
     out << r.toJson() << "\n{\"summary\":true,\"dataset\":\"phantom\"}\n";
@@ -72,6 +49,9 @@ TEST(BenchmarkRecord, RecordsReadBackFromAJsonRunSkippingSummaries) {
   EXPECT_EQ(back[0].mapper, "hwrc");
   EXPECT_EQ(back[0].height, 600);
   EXPECT_DOUBLE_EQ(back[0].rmse, 0.4);
+  EXPECT_EQ(back[0].jitter, "on");
+  EXPECT_DOUBLE_EQ(back[0].earlyTermination, 0.99);
+  EXPECT_TRUE(back[0].search);
   {
     std::ofstream out(path);
     out << "{\"mapper\": 3}\n";

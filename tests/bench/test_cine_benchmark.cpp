@@ -112,6 +112,14 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   const CineSummary s = summarizeCine(rs, "tiny");
   EXPECT_GT(s.dynamicVsStaticHwrc, 0.0);
   EXPECT_GT(s.hwrcVsVtkSwapDynamic, 0.0);
+  // The informed VTK idiom (one mapper per phase) stands beside the swap, with each idiom's
+  // memory: N phase textures for hwrc and vtk-visibility, one for vtk-swap.
+  EXPECT_DOUBLE_EQ(s.hwrcVsVtkVisibilityDynamic,
+                   row(rs, "hwrc", "dynamic").fps() / row(rs, "vtk-visibility", "dynamic").fps());
+  EXPECT_EQ(s.gpuBytesHwrc, 4 * phaseBytes);
+  EXPECT_EQ(s.gpuBytesVtkSwap, phaseBytes);
+  EXPECT_EQ(s.gpuBytesVtkVisibility, 4 * phaseBytes);
+  EXPECT_EQ(s.residentVtkVisibility, row(rs, "vtk-visibility", "dynamic").residentGrowth);
   EXPECT_GT(s.dynamicVsStaticStreaming, 0.0);
   EXPECT_GT(s.interpolatedVsNearestDynamic, 0.0);
   EXPECT_GT(s.prefetchVsSyncStreamingDynamic, 0.0);
