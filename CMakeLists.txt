@@ -32,6 +32,8 @@ endif()
 
 set(CARDIO4D_SAMPLE_DIR "${CMAKE_SOURCE_DIR}/.cache/samples" CACHE PATH
     "Where scripts/fetch-sample-data.sh puts the real head CT and ECG")
+set(CARDIO4D_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH
+    "The folder holding presets/ (transfer functions, window/level); CARDIO4D_DATA_DIR in the environment overrides it")
 
 add_compile_options(-Wall -Wextra)
 

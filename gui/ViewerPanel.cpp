@@ -6,10 +6,11 @@
 
 #include "core/TransferFunction.h"
 #include "render/CardiacScene.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 
-ViewerPanel::ViewerPanel() : presetNames_(TransferFunction::presetNames()) {
+ViewerPanel::ViewerPanel() : presetNames_(transferFunctionPresetNames()) {
   const auto cardiac = std::find(presetNames_.begin(), presetNames_.end(), "cardiac");
   preset_ = cardiac == presetNames_.end() ? 0 : static_cast<int>(cardiac - presetNames_.begin());
 }
@@ -88,7 +89,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
     for (int i = 0; i < static_cast<int>(presetNames_.size()); ++i) {
       if (ImGui::Selectable(presetNames_[i].c_str(), i == preset_) && i != preset_) {
         preset_ = i;
-        scene.setTransferFunction(TransferFunction::preset(presetNames_[i]));
+        scene.setTransferFunction(transferFunctionPreset(presetNames_[i]));
       }
     }
     ImGui::EndCombo();

@@ -13,6 +13,8 @@ file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(cardio_io STATIC ${IO_SOURCES})
 target_link_libraries(cardio_io PUBLIC cardio_core cardio_ecg
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage OpenEXR::OpenEXR ZLIB::ZLIB)
+# Where PresetLibrary finds data/presets unless CARDIO4D_DATA_DIR is set at run time.
+target_compile_definitions(cardio_io PRIVATE CARDIO4D_DATA_DIR="${CARDIO4D_DATA_DIR}")
 
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
 add_library(cardio_render STATIC ${RENDER_SOURCES})

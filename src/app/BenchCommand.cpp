@@ -35,7 +35,8 @@ const char* kUsage =
     "tightest error both reach. --suite quick is a smoke run (one view, 128x128, the mappers\n"
     "that reach the bound). --from re-reads the records of an earlier --json run (summary and\n"
     "plot without re-measuring). The median of --repeats N frames is a true median.\n"
-    "--suite 4d [--size WxH] [--frames N] [--large] [--datasets name=INPUT;...] [--plot F]:\n"
+    "--suite 4d [--size WxH] [--frames N] [--large] [--datasets name=INPUT;...] [--plot F]\n"
+    "           [--rows hwrc,vtk-swap,vtk-visibility,...] (default: every row):\n"
     "static (one phase) against dynamic (a new phase per frame) fps over the same orbit, for\n"
     "hwrc resident, streaming (a ring filled ahead through pixel buffers), interpolated (two\n"
     "phases blended) and with a per-phase skip grid, and VTK's input swap and per-phase\n"
@@ -219,6 +220,7 @@ void applyCineOverrides(const ArgParser& args, CineSuiteConfig& c) {
   }
   c.frames = args.integer("frames", c.frames);
   if (c.frames < 1) throw UsageError("--frames must be >= 1");
+  if (auto rows = args.value("rows")) c.rows = splitList(*rows, ',');
   if (auto d = args.value("datasets")) {
     c.datasets.clear();
     for (const auto& item : splitList(*d, ';')) {
@@ -415,10 +417,11 @@ int runInterpolationBench(const ArgParser& args, bool json) {
 }
 
 int runBench(const std::vector<std::string>& argv) {
-  const ArgParser args(argv,
-                       {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head", "from", "frames", "phantom", "phases", "jitter", "ert"},
-                       {"json", "large"});
+  const ArgParser args(
+      argv,
+      {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets", "datasets",
+       "head", "from", "frames", "phantom", "phases", "jitter", "ert", "rows"},
+      {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;

@@ -8,6 +8,7 @@
 #include "io/ImageFile.h"
 #include "io/SeriesLoader.h"
 #include "render/OffscreenRender.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 
@@ -68,7 +69,7 @@ int runRender(const std::vector<std::string>& args) {
   if (!(request.earlyTermination > 0 && request.earlyTermination <= 1))
     throw UsageError("--ert expects an opacity in (0, 1]");
   request.jitter = !p.has("no-jitter");
-  const TransferFunction tf = TransferFunction::preset(p.value("tf", "cardiac"));
+  const TransferFunction tf = transferFunctionPreset(p.value("tf", "cardiac"));
 
   if (p.has("phase") && p.has("time"))
     throw UsageError(std::string("give --phase or --time, not both\n") + kUsage);

@@ -30,6 +30,7 @@
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 
@@ -250,7 +251,7 @@ CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config)
 CineData loadCineData(const BenchmarkDataset& dataset, const std::string& preset) {
   CineData data;
   data.name = dataset.name;
-  data.tf = TransferFunction::preset(preset);
+  data.tf = transferFunctionPreset(preset);
   data.series = std::make_shared<const PhaseSeries>(loadSeries(dataset.input));
   if (data.series->empty())
     throw std::invalid_argument("bench 4d: " + dataset.input + " has no phases");
@@ -318,6 +319,11 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
                                      const std::function<void(const CineRecord&)>& onRecord,
                                      const std::function<void(const std::string&)>& progress) {
   validate(config);
+  const bool gridWithoutHwrc =
+      std::find(config.rows.begin(), config.rows.end(), "hwrc-phase-grid") != config.rows.end() &&
+      std::find(config.rows.begin(), config.rows.end(), "hwrc") == config.rows.end();
+  if (gridWithoutHwrc)
+    throw std::invalid_argument("bench 4d: the hwrc-phase-grid row is checked against hwrc's");
   std::vector<CineRecord> records;
   for (const auto& dataset : config.datasets) {
     progress("loading " + dataset.name + " (" + dataset.input + ")");
@@ -330,7 +336,12 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
       records.push_back(std::move(r));
     };
     // Dynamic rows carry their upload cost: the same mapper's dynamic ms minus its static ms.
+    auto wanted = [&](const std::string& row) {
+      return config.rows.empty() ||
+             std::find(config.rows.begin(), config.rows.end(), row) != config.rows.end();
+    };
     auto pair = [&](const std::function<CineRecord(bool)>& run, const std::string& what) {
+      if (!wanted(what)) return 0.0;
       progress(data.name + ": " + what + " static");
       CineRecord still = run(false);
       keep(still);
@@ -372,9 +383,10 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
         "hwrc-phase-grid");
     const double swapStaticMs =
         pair([&](bool dyn) { return runVtkSwap(data, config, dyn); }, "vtk-swap");
+    if (!wanted("vtk-visibility")) continue;
     progress(data.name + ": vtk-visibility dynamic");
     CineRecord visible = runVtkVisibility(data, config);
-    visible.msUpload = std::max(0.0, visible.ms - swapStaticMs);
+    visible.msUpload = swapStaticMs > 0 ? std::max(0.0, visible.ms - swapStaticMs) : 0.0;
     keep(visible);
   }
   return records;

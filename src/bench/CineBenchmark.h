@@ -22,6 +22,8 @@ struct CineSuiteConfig {
   int frames = 40;  // timed orbit frames, azimuth stepping 360/frames degrees
   int warmup = 3;   // untimed frames before them
   double step = 0.5;
+  // The rows to run (names as in CineRecord::mapper); empty: all. hwrc-phase-grid needs hwrc.
+  std::vector<std::string> rows;
 
   // phantom (default size) with 10 and 20 phases; `large` adds 512x512x256 with 10 and 20
   // phases (about 8 GB of memory and 15 minutes on llvmpipe).

@@ -8,6 +8,7 @@
 #include "io/ImageFile.h"
 #include "io/SeriesLoader.h"
 #include "render/OffscreenRender.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 
@@ -89,7 +90,7 @@ std::vector<InterpolationRecord> runInterpolationSuite(
            std::to_string(n * m) + "-phase truth");
   const PhaseSeries series = phantomSeries(config, n);
   const PhaseSeries truth = phantomSeries(config, n * m);
-  const TransferFunction tf = TransferFunction::preset(config.preset);
+  const TransferFunction tf = transferFunctionPreset(config.preset);
   RenderRequest request;
   request.mapper = "hwrc";
   request.step = config.step;

@@ -10,6 +10,7 @@
 #include "core/Median.h"
 #include "io/SeriesLoader.h"
 #include "render/OffscreenRender.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 
@@ -180,7 +181,7 @@ std::vector<BenchmarkRecord> runRaycastSuite(
     const PhaseSeries series = loadSeries(dataset.input);
     const Volume& volume = series.phase(0).volume;
     for (const auto& preset : config.presets) {
-      const TransferFunction tf = TransferFunction::preset(preset);
+      const TransferFunction tf = transferFunctionPreset(preset);
       const std::string name = dataset.name + "/" + preset;
       RenderRequest request;
       request.width = config.width;

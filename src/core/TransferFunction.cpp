@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace cardio {
 
 namespace {
@@ -86,64 +88,43 @@ std::vector<float> TransferFunction::lookupTable(int size, double huMin, double 
   return rgba;
 }
 
-std::vector<std::string> TransferFunction::presetNames() {
-  return {"cardiac", "bone", "soft-tissue", "vessels"};
+TransferFunction TransferFunction::fromJson(const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not JSON (") + e.what() + ")");
+  }
+  try {
+    if (!j.is_object()) throw std::invalid_argument("not a JSON object");
+    TransferFunction tf(j.value("unit_distance_mm", 1.0));
+    const auto& opacity = j.at("opacity");
+    const auto& color = j.at("color");
+    if (!opacity.is_array() || opacity.empty() || !color.is_array() || color.empty())
+      throw std::invalid_argument("\"opacity\" and \"color\" must be non-empty lists of nodes");
+    for (const auto& n : opacity)
+      tf.addOpacity(n.at("hu").get<double>(), n.at("opacity").get<double>());
+    for (const auto& n : color) {
+      const auto rgb = n.at("rgb").get<std::vector<double>>();
+      if (rgb.size() != 3) throw std::invalid_argument("\"rgb\" must hold 3 numbers");
+      tf.addColor(n.at("hu").get<double>(), {rgb[0], rgb[1], rgb[2]});
+    }
+    return tf;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not a transfer function (") + e.what() + ")");
+  }
 }
 
-TransferFunction TransferFunction::preset(const std::string& name) {
-  TransferFunction tf;
-  if (name == "cardiac") {
-    // Contrast-filled chambers and coronaries bright, myocardium faint, fat and lung clear.
-    tf.addOpacity(-1024, 0.0);
-    tf.addOpacity(60, 0.0);
-    tf.addOpacity(110, 0.02);
-    tf.addOpacity(220, 0.04);
-    tf.addOpacity(300, 0.35);
-    tf.addOpacity(500, 0.6);
-    tf.addOpacity(3071, 0.8);
-    tf.addColor(-1024, {0.0, 0.0, 0.0});
-    tf.addColor(80, {0.55, 0.15, 0.1});
-    tf.addColor(250, {0.85, 0.3, 0.2});
-    tf.addColor(450, {1.0, 0.85, 0.7});
-    tf.addColor(1000, {1.0, 1.0, 0.95});
-    tf.addColor(3071, {1.0, 1.0, 1.0});
-  } else if (name == "bone") {
-    tf.addOpacity(-1024, 0.0);
-    tf.addOpacity(250, 0.0);
-    tf.addOpacity(600, 0.5);
-    tf.addOpacity(3071, 0.9);
-    tf.addColor(-1024, {0.0, 0.0, 0.0});
-    tf.addColor(250, {0.75, 0.65, 0.5});
-    tf.addColor(800, {1.0, 0.97, 0.9});
-    tf.addColor(3071, {1.0, 1.0, 1.0});
-  } else if (name == "soft-tissue") {
-    tf.addOpacity(-1024, 0.0);
-    tf.addOpacity(-150, 0.0);
-    tf.addOpacity(-50, 0.01);
-    tf.addOpacity(40, 0.03);
-    tf.addOpacity(200, 0.08);
-    tf.addOpacity(3071, 0.3);
-    tf.addColor(-1024, {0.0, 0.0, 0.0});
-    tf.addColor(-100, {0.9, 0.8, 0.5});
-    tf.addColor(40, {0.8, 0.4, 0.35});
-    tf.addColor(300, {1.0, 0.9, 0.85});
-    tf.addColor(3071, {1.0, 1.0, 1.0});
-  } else if (name == "vessels") {
-    tf.addOpacity(-1024, 0.0);
-    tf.addOpacity(200, 0.0);
-    tf.addOpacity(300, 0.5);
-    tf.addOpacity(600, 0.7);
-    tf.addOpacity(900, 0.0);
-    tf.addOpacity(3071, 0.0);
-    tf.addColor(-1024, {0.0, 0.0, 0.0});
-    tf.addColor(200, {0.8, 0.1, 0.1});
-    tf.addColor(450, {1.0, 0.6, 0.5});
-    tf.addColor(3071, {1.0, 1.0, 1.0});
-  } else {
-    throw std::invalid_argument("unknown transfer function preset '" + name +
-                                "' (known: cardiac, bone, soft-tissue, vessels)");
-  }
-  return tf;
+std::string TransferFunction::toJson(const std::string& description) const {
+  nlohmann::ordered_json j;
+  if (!description.empty()) j["description"] = description;
+  j["unit_distance_mm"] = unitDistanceMm_;
+  j["opacity"] = nlohmann::ordered_json::array();
+  for (const Node& n : opacity_) j["opacity"].push_back({{"hu", n.hu}, {"opacity", n.value[0]}});
+  j["color"] = nlohmann::ordered_json::array();
+  for (const Node& n : color_)
+    j["color"].push_back({{"hu", n.hu}, {"rgb", {n.value[0], n.value[1], n.value[2]}}});
+  return j.dump(2) + "\n";
 }
 
 }  // namespace cardio

@@ -15,8 +15,12 @@ class TransferFunction {
  public:
   explicit TransferFunction(double unitDistanceMm = 1.0);
 
-  static TransferFunction preset(const std::string& name);  // throws std::invalid_argument
-  static std::vector<std::string> presetNames();
+  // The preset file format (data/presets/transfer-functions/*.json): {"unit_distance_mm": 1,
+  // "opacity": [{"hu": -1024, "opacity": 0}, ...], "color": [{"hu": 80, "rgb": [r, g, b]}, ...]}.
+  // Throws std::invalid_argument saying what is wrong (the caller names the file).
+  static TransferFunction fromJson(const std::string& text);
+  // The same format; fromJson(toJson()) gives back identical nodes.
+  std::string toJson(const std::string& description = "") const;
 
   void addColor(double hu, const Rgb& rgb);
   void addOpacity(double hu, double opacityPerUnit);

@@ -14,6 +14,7 @@
 
 #include "core/PhaseSeries.h"
 #include "core/TransferFunction.h"
+#include "io/PresetLibrary.h"
 
 class vtkActor2D;
 class vtkCallbackCommand;
@@ -40,12 +41,12 @@ class CardiacScene {
  public:
   // Throws std::invalid_argument when the series has no phases.
   explicit CardiacScene(const PhaseSeries& series, const TransferFunction& transferFunction =
-                                                       TransferFunction::preset("cardiac"));
+                                                       transferFunctionPreset("cardiac"));
   // The same without a copy of the voxels: HWRC shares the series (paper 3.7: every phase
   // resident on the GPU once, bound per frame).
   explicit CardiacScene(
       std::shared_ptr<const PhaseSeries> series,
-      const TransferFunction& transferFunction = TransferFunction::preset("cardiac"));
+      const TransferFunction& transferFunction = transferFunctionPreset("cardiac"));
   ~CardiacScene();
   CardiacScene(const CardiacScene&) = delete;
   CardiacScene& operator=(const CardiacScene&) = delete;

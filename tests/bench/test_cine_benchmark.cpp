@@ -23,6 +23,7 @@
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 namespace {
@@ -180,7 +181,7 @@ double rmse(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST(CineBenchmark, DynamicFrameOfPhaseKIsTheImageOfPhaseK) {
   auto series = std::make_shared<const PhaseSeries>(loadSeries("phantom:size=48,phases=4"));
-  const auto tf = TransferFunction::preset("cardiac");
+  const auto tf = transferFunctionPreset("cardiac");
   Frame cine(tf, series->geometry());
   cine.mapper->SetPhaseSeries(series);
   std::vector<std::vector<double>> shown;

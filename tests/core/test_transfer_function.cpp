@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <cmath>
 
 #include "core/PreIntegrationTable.h"
@@ -38,10 +41,57 @@ TEST(TransferFunction, RejectsBadNodesAndPresets) {
   EXPECT_THROW(tf.addOpacity(0, 1.5), std::invalid_argument);
   EXPECT_THROW(tf.addColor(0, {0, 2, 0}), std::invalid_argument);
   EXPECT_THROW(tf.addOpacity(NAN, 0.1), std::invalid_argument);
-  EXPECT_THROW(TransferFunction::preset("nonsense"), std::invalid_argument);
   EXPECT_THROW(TransferFunction(0.0), std::invalid_argument);
-  for (const auto& name : TransferFunction::presetNames())
-    EXPECT_NO_THROW(TransferFunction::preset(name));
+}
+
+// The shipped preset, read as PresetLibrary reads it (core parses, io finds the file).
+static TransferFunction shippedPreset(const std::string& name) {
+  std::ifstream in(std::string(CARDIO4D_SOURCE_DIR) + "/data/presets/transfer-functions/" + name +
+                   ".json");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return TransferFunction::fromJson(text.str());
+}
+
+TEST(TransferFunction, JsonReloadsIdenticalNodes) {
+  const TransferFunction tf = shippedPreset("cardiac");
+  ASSERT_EQ(tf.opacityNodes().size(), 7u);
+  const TransferFunction back = TransferFunction::fromJson(tf.toJson("round trip"));
+  ASSERT_EQ(back.opacityNodes().size(), tf.opacityNodes().size());
+  ASSERT_EQ(back.colorNodes().size(), tf.colorNodes().size());
+  for (std::size_t i = 0; i < tf.opacityNodes().size(); ++i) {
+    EXPECT_EQ(back.opacityNodes()[i].hu, tf.opacityNodes()[i].hu);
+    EXPECT_EQ(back.opacityNodes()[i].value, tf.opacityNodes()[i].value);
+  }
+  for (std::size_t i = 0; i < tf.colorNodes().size(); ++i) {
+    EXPECT_EQ(back.colorNodes()[i].hu, tf.colorNodes()[i].hu);
+    EXPECT_EQ(back.colorNodes()[i].value, tf.colorNodes()[i].value);
+  }
+  EXPECT_EQ(back.unitDistanceMm(), tf.unitDistanceMm());
+  EXPECT_EQ(back.lookupTable(256, -1024, 3071), tf.lookupTable(256, -1024, 3071));
+}
+
+TEST(TransferFunction, MalformedJsonSaysWhatIsWrong) {
+  auto message = [](const std::string& text) {
+    try {
+      TransferFunction::fromJson(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("{\"opacity\": [").find("not JSON"), std::string::npos);
+  EXPECT_NE(message("{\"color\": [{\"hu\": 0, \"rgb\": [1, 1, 1]}]}").find("opacity"),
+            std::string::npos);
+  EXPECT_NE(message("{\"opacity\": [{\"hu\": 0, \"opacity\": 2}], "
+                    "\"color\": [{\"hu\": 0, \"rgb\": [1, 1, 1]}]}")
+                .find("opacity must be in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(message("{\"opacity\": [{\"hu\": 0, \"opacity\": 0.5}], "
+                    "\"color\": [{\"hu\": 0, \"rgb\": [1, 1]}]}")
+                .find("3 numbers"),
+            std::string::npos);
+  EXPECT_EQ(message("[1, 2]"), "not a JSON object");
 }
 
 TEST(TransferFunction, RevisionChangesOnEdit) {
@@ -68,7 +118,7 @@ static PreIntegrationTable::Segment bruteForce(const TransferFunction& tf, doubl
 }
 
 TEST(PreIntegrationTable, MatchesBruteForceSegmentIntegral) {
-  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const TransferFunction tf = shippedPreset("cardiac");
   const PreIntegrationTable table(tf, 512, -1024, 3071);
   const double step = 0.25;  // mm: the table's self-attenuation approximation is O(step)
   for (auto [f, b] : {std::pair{100.0, 400.0}, {400.0, 100.0}, {250.0, 260.0}, {-800.0, 900.0}}) {
@@ -81,7 +131,7 @@ TEST(PreIntegrationTable, MatchesBruteForceSegmentIntegral) {
 }
 
 TEST(PreIntegrationTable, OpacityCorrectionIsExactForConstantSegments) {
-  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const TransferFunction tf = shippedPreset("cardiac");
   const PreIntegrationTable table(tf, 256, -1024, 3071);
   // Constant HU: alpha(step) = 1 - exp(-tau step) for every step, down to 1e-3 voxels.
   const double hu = table.huMin() + 100 * (table.huMax() - table.huMin()) / 255.0;

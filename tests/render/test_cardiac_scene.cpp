@@ -20,6 +20,7 @@
 #include "render/CardiacScene.h"
 #include "render/SharedXDisplay.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 namespace {
@@ -238,7 +239,7 @@ TEST(CardiacScene, SoftrcRaycastsOnlyWhenTheViewChanges) {
   scene.showPhase(1);
   EXPECT_NE(renderRed(scene, n), first);
   EXPECT_EQ(scene.softrcRenderCount(), 3);
-  scene.setTransferFunction(TransferFunction::preset("cardiac"));
+  scene.setTransferFunction(transferFunctionPreset("cardiac"));
   renderRed(scene, 64);
   EXPECT_EQ(scene.softrcRenderCount(), 4);
 }

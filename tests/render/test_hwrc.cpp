@@ -39,6 +39,7 @@
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
 #include "render/SharedXDisplay.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 namespace {
@@ -90,7 +91,7 @@ Mat3 obliqueDirection() {
   return m;
 }
 
-TransferFunction cardiacTf() { return TransferFunction::preset("cardiac"); }
+TransferFunction cardiacTf() { return transferFunctionPreset("cardiac"); }
 
 double rmse255(const RgbaImage& a, const RgbaImage& b) { return ImageError::whole(a, b).rmse; }
 
@@ -554,7 +555,7 @@ TEST(Hwrc, EmptySpaceSkippingChangesLessThanOneLevel) {
   scene.mapper()->SetJitter(true);
   // Classify for "bone" first, then switch to "cardiac" (which sees more) while skipping is off:
   // turning skipping on again must re-classify, else visible blocks would be skipped.
-  scene.mapper()->SetTransferFunction(TransferFunction::preset("bone"));
+  scene.mapper()->SetTransferFunction(transferFunctionPreset("bone"));
   scene.render();
   scene.mapper()->SetEmptySpaceSkipping(false);
   scene.mapper()->SetTransferFunction(cardiacTf());
@@ -583,7 +584,7 @@ TEST(Hwrc, UploadsOnlyWhenTheInputChanges) {
   scene.render();
   EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), 1);
   EXPECT_EQ(scene.mapper()->GetTableBuildCount(), 1);
-  scene.mapper()->SetTransferFunction(TransferFunction::preset("bone"));
+  scene.mapper()->SetTransferFunction(transferFunctionPreset("bone"));
   scene.render();
   EXPECT_EQ(scene.mapper()->GetVolumeUploadCount(), 1);
   EXPECT_EQ(scene.mapper()->GetTableBuildCount(), 2);

@@ -37,6 +37,7 @@
 #include "render/PhaseTextureSet.h"
 #include "render/SharedXDisplay.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 namespace {
@@ -97,7 +98,7 @@ void report(const std::string& what, double value) {
 class Scene {
  public:
   explicit Scene(int blendMode = vtkVolumeMapper::COMPOSITE_BLEND) {
-    mapper_->SetTransferFunction(TransferFunction::preset("cardiac"));
+    mapper_->SetTransferFunction(transferFunctionPreset("cardiac"));
     mapper_->SetJitter(false);
     mapper_->SetBlendMode(blendMode);
     prop_->SetMapper(mapper_);

@@ -12,6 +12,7 @@
 #include "core/ImageError.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
+#include "io/PresetLibrary.h"
 
 using namespace cardio;
 
@@ -416,7 +417,7 @@ TEST(SoftwareRaycaster, EmptySpaceSkippingChangesNothing) {
         }
         v.at(i, j, k) = int16_t(std::lround(hu));
       }
-  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const TransferFunction tf = transferFunctionPreset("cardiac");
   const SoftwareRaycaster rc(v, tf);
   int empty = 0;
   for (auto f : rc.grid().emptyFlags()) empty += f;

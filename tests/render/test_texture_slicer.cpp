@@ -33,6 +33,7 @@
 #include "render/SlicerGeometry.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkTextureSlicerMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 namespace {
@@ -170,7 +171,7 @@ TEST(TextureSlicer, HeartPhantomWithSharpEdgesMatchesSoftrcApproximately) {
   // Sharp chamber walls and noise: slice and ray sample points differ by up to a step.
   const PhaseSeries series = HeartPhantom(PhantomOptions::parse("size=64,phases=1")).generate();
   const Volume& v = series.phase(0).volume;
-  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const TransferFunction tf = transferFunctionPreset("cardiac");
   const double e1 = slicerError(v, tf, 1.0), e025 = slicerError(v, tf, 0.25);
   EXPECT_LE(e025, 1.0);
   EXPECT_LT(e025, e1);
@@ -209,10 +210,10 @@ TEST(TextureSlicer, NonInt16InputIsRefusedWithoutACrash) {
   image->AllocateScalars(VTK_FLOAT, 1);
   vtkNew<vtkTextureSlicerMapper> mapper;
   mapper->SetInputData(image);
-  mapper->SetTransferFunction(TransferFunction::preset("cardiac"));
+  mapper->SetTransferFunction(transferFunctionPreset("cardiac"));
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
-  volume->SetProperty(makeVolumeProperty(TransferFunction::preset("cardiac")));
+  volume->SetProperty(makeVolumeProperty(transferFunctionPreset("cardiac")));
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   vtkNew<vtkRenderWindow> window;

@@ -19,6 +19,7 @@
 #include "io/ImageFile.h"
 #include "render/OffscreenRender.h"
 #include "render/VtkVolumeProperty.h"
+#include "io/PresetLibrary.h"
 
 using namespace cardio;
 
@@ -97,8 +98,8 @@ CliRun runCli(const std::string& args) {
 }  // namespace
 
 TEST(VtkVolumeProperty, CarriesTheTransferFunctionNodes) {
-  for (const std::string& name : TransferFunction::presetNames()) {
-    const TransferFunction tf = TransferFunction::preset(name);
+  for (const std::string& name : transferFunctionPresetNames()) {
+    const TransferFunction tf = transferFunctionPreset(name);
     const auto property = makeVolumeProperty(tf);
     EXPECT_DOUBLE_EQ(property->GetScalarOpacityUnitDistance(), tf.unitDistanceMm());
     EXPECT_EQ(property->GetShade(), 0);
