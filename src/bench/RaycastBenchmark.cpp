@@ -17,11 +17,12 @@ namespace cardio {
 RaycastSuiteConfig RaycastSuiteConfig::quick() {
   RaycastSuiteConfig c;
   c.suite = "quick";
-  // A smoke run: the default phantom at one view and 128x128, where hwrc, softrc, vtk-gpu and
-  // 3dtm all reach 1/255 (vtk-cpu does not on any phantom: its floor is 7-23/255).
+  // A smoke run, under a minute on the loaded 2-core machine: the default phantom at one view
+  // and 128x128, where hwrc, softrc and vtk-gpu all reach 1/255 (vtk-cpu does not on any
+  // phantom: its floor is 7-23/255; 3dtm reaches it but costs as much as the rest together).
   c.datasets = {{"phantom", "phantom:phases=1"}};
   c.presets = {"cardiac"};
-  c.mappers = {"hwrc", "softrc", "vtk-gpu", "3dtm"};
+  c.mappers = {"hwrc", "softrc", "vtk-gpu"};
   c.pairs = {{"hwrc", "vtk-gpu"}};
   c.steps = {1, 0.5, 0.25, 0.125};
   c.width = c.height = 128;
@@ -126,13 +127,12 @@ class SuiteRun {
     records_.push_back(r);
   }
 
-  // Bisection in log step between the coarsest step within `bound` and the next coarser one.
-  void search(const std::string& mapper, double bound) {
-    for (int i = 0; i < config_.searchSteps; ++i) {
-      const auto bracket = bracketError(records_, name_, mapper, bound);
-      if (!bracket || !bracket->outside) return;
-      measureAt(mapper, std::sqrt(bracket->within.step * bracket->outside->step), true);
-    }
+  // One bisection in log step between the coarsest step within `bound` and the next coarser
+  // one; nothing when the bound is not bracketed.
+  void bisect(const std::string& mapper, double bound) {
+    const auto bracket = bracketError(records_, name_, mapper, bound);
+    if (!bracket || !bracket->outside) return;
+    measureAt(mapper, std::sqrt(bracket->within.step * bracket->outside->step), true);
   }
 
  private:
@@ -195,16 +195,21 @@ std::vector<BenchmarkRecord> runRaycastSuite(
         refs.push_back(renderImage(volume, tf, request));
       }
       SuiteRun run(config, name, volume, tf, views, refs, onRecord, progress, records);
-      for (const auto& mapper : mappers)
-        for (double step : config.steps) run.measureAt(mapper, step, false);
-      for (const auto& mapper : mappers) run.search(mapper, config.rmseBound);
+      // Step-major, and the search one bisection per mapper in turn: on a shared machine a
+      // change of load then falls on every mapper alike rather than on one mapper's sweep.
+      for (double step : config.steps)
+        for (const auto& mapper : mappers) run.measureAt(mapper, step, false);
+      for (int i = 0; i < config.searchSteps; ++i)
+        for (const auto& mapper : mappers) run.bisect(mapper, config.rmseBound);
       // A pair with a mapper that never reaches the bound is compared at the tightest error
       // both reach: search both there too.
       for (const auto& [a, b] : config.pairs) {
         const auto error = comparisonError(records, name, a, b, config.rmseBound);
         if (!error || *error == config.rmseBound) continue;
-        run.search(a, *error);
-        run.search(b, *error);
+        for (int i = 0; i < config.searchSteps; ++i) {
+          run.bisect(a, *error);
+          run.bisect(b, *error);
+        }
       }
     }
   }
