@@ -246,7 +246,7 @@ nlohmann::json cineJson(const CineRecord& r) {
           {"uploads", r.uploads},
           {"uploads_total", r.uploadsTotal},
           {"gpu_bytes", r.gpuBytes},
-          {"resident_growth_bytes", r.residentGrowth},
+          {"state_bytes_estimate", r.stateBytes},
           {"residency", r.residency},
           {"prefetched_uploads", r.prefetchedUploads},
           {"empty_blocks", r.emptyBlocks},
@@ -265,10 +265,10 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
            {{"hwrc", s.gpuBytesHwrc},
             {"vtk-swap", s.gpuBytesVtkSwap},
             {"vtk-visibility", s.gpuBytesVtkVisibility}}},
-          {"resident_growth_bytes",
-           {{"hwrc", s.residentHwrc},
-            {"vtk-swap", s.residentVtkSwap},
-            {"vtk-visibility", s.residentVtkVisibility}}},
+          {"state_bytes_estimate",
+           {{"hwrc", s.stateBytesHwrc},
+            {"vtk-swap", s.stateBytesVtkSwap},
+            {"vtk-visibility", s.stateBytesVtkVisibility}}},
           {"ratio_dynamic_vs_static_streaming", s.dynamicVsStaticStreaming},
           {"ratio_prefetch_vs_sync_streaming_dynamic", s.prefetchVsSyncStreamingDynamic},
           {"ratio_interpolated_vs_nearest_dynamic", s.interpolatedVsNearestDynamic},
@@ -278,7 +278,7 @@ nlohmann::json cineSummaryJson(const CineSummary& s) {
 void printCineRow(const CineRecord& r) {
   std::printf("%-12s %-19s %-8s %6d %9.2f %8.2f %9.2f %7d %10.1f %8.1f %6.3f %6.2f",
               r.dataset.c_str(), r.mapper.c_str(), r.mode.c_str(), r.phases, r.ms, r.fps(),
-              r.msUpload, r.uploads, r.gpuBytes / 1048576.0, r.residentGrowth / 1048576.0,
+              r.msUpload, r.uploads, r.gpuBytes / 1048576.0, r.stateBytes / 1048576.0,
               r.emptyBlocks, r.rmseVsReference);
   if (r.rmseVsUnionGrid >= 0) std::printf("  rmse vs union grid %.3f", r.rmseVsUnionGrid);
   std::printf("\n");
@@ -295,10 +295,10 @@ void printCineSummary(const CineSummary& s) {
       s.interpolatedVsNearestDynamic, s.phaseGridVsUnionDynamic);
   const double mib = 1048576.0;
   std::printf(
-      "  memory (textures MiB / resident growth MiB): hwrc %.1f / %.1f, vtk-swap %.1f / "
-      "%.1f, vtk-visibility %.1f / %.1f\n",
-      s.gpuBytesHwrc / mib, s.residentHwrc / mib, s.gpuBytesVtkSwap / mib, s.residentVtkSwap / mib,
-      s.gpuBytesVtkVisibility / mib, s.residentVtkVisibility / mib);
+      "  GPU memory (phase textures MiB + estimated mapper state MiB): hwrc %.1f + %.1f, "
+      "vtk-swap %.1f + %.1f, vtk-visibility %.1f + %.1f\n",
+      s.gpuBytesHwrc / mib, s.stateBytesHwrc / mib, s.gpuBytesVtkSwap / mib,
+      s.stateBytesVtkSwap / mib, s.gpuBytesVtkVisibility / mib, s.stateBytesVtkVisibility / mib);
 }
 
 // Per data set, static and dynamic fps of every mapper side by side.
@@ -332,7 +332,7 @@ int runCineBench(const ArgParser& args, bool json) {
   applyCineOverrides(args, config);
   if (!json)
     std::printf("%-12s %-19s %-8s %6s %9s %8s %9s %7s %10s %8s %6s %6s\n", "dataset", "mapper",
-                "mode", "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "rss_MiB",
+                "mode", "phases", "ms", "fps", "ms_upload", "uploads", "gpu_MiB", "state_MiB",
                 "empty", "rmse");
   const auto records = runCineSuite(
       config,

@@ -18,7 +18,6 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
-#include "bench/ResidentMemory.h"
 #include "core/ImageError.h"
 #include "core/Median.h"
 #include "core/PhaseSeries.h"
@@ -27,6 +26,7 @@
 #include "io/VtkImageConversion.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
+#include "render/RaycastTransferTables.h"
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
@@ -106,8 +106,21 @@ double rmse(const std::vector<unsigned char>& a, const std::vector<unsigned char
   return std::sqrt(sum / a.size());
 }
 
-long long growthSince(std::size_t before) {
-  return static_cast<long long>(residentBytes()) - static_cast<long long>(before);
+std::size_t depthTextureBytes(const CineSuiteConfig& config) {
+  return 4u * static_cast<std::size_t>(config.width) * config.height;
+}
+
+std::size_t hwrcStateBytes(const CineData& data, const CineSuiteConfig& config) {
+  const std::size_t pre = RaycastTransferTables::kPreIntegrationSize;
+  const auto& d = data.series->geometry().dimensions;
+  std::size_t blocks = 1;
+  for (int a = 0; a < 3; ++a) blocks *= (d[a] + 7) / 8;
+  return 16 * (pre * pre + RaycastTransferTables::kClassificationSize) + depthTextureBytes(config) +
+         blocks;
+}
+
+std::size_t vtkMapperStateBytes(const CineSuiteConfig& config) {
+  return depthTextureBytes(config) + 1024 * (12 + 4);
 }
 
 CineRecord baseRecord(const CineData& data, const CineSuiteConfig& config, const char* mapper,
@@ -134,7 +147,6 @@ struct HwrcVariant {
 
 CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const HwrcVariant& variant,
                    bool dynamic) {
-  const std::size_t residentBefore = residentBytes();
   CineWindow w(config);
   vtkNew<vtkCardiacRaycastMapper> mapper;
   mapper->SetTransferFunction(data.tf);
@@ -174,8 +186,8 @@ CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const Hw
   r.residency = mapper->GetPhaseResidency();
   r.prefetchedUploads = mapper->GetPrefetchedUploadCount();
   r.emptyBlocks = (emptySum + mapper->GetEmptyBlockFraction()) / config.frames;
+  r.stateBytes = hwrcStateBytes(data, config);
   r.lastFrame = pixels(w, config);
-  r.residentGrowth = growthSince(residentBefore);
   return r;
 }
 
@@ -191,7 +203,6 @@ void configureVtkMapper(vtkGPUVolumeRayCastMapper* mapper, const CineData& data,
 
 // How VTK users animate 4D: one mapper whose input is swapped to the phase shown.
 CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool dynamic) {
-  const std::size_t residentBefore = residentBytes();
   CineWindow w(config);
   vtkNew<vtkGPUVolumeRayCastMapper> mapper;
   configureVtkMapper(mapper, data, config);
@@ -209,15 +220,14 @@ CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool 
   });
   r.uploadsTotal = r.uploads;
   r.gpuBytes = data.phaseBytes;
+  r.stateBytes = vtkMapperStateBytes(config);
   r.lastFrame = pixels(w, config);
-  r.residentGrowth = growthSince(residentBefore);
   return r;
 }
 
 // The other VTK way: a mapper and volume per phase, only the phase shown visible. Every phase is
 // drawn once before the orbit so that all of them are on the GPU when it is timed.
 CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config) {
-  const std::size_t residentBefore = residentBytes();
   CineWindow w(config);
   std::vector<vtkSmartPointer<vtkVolume>> volumes;
   for (const auto& image : data.images) {
@@ -243,8 +253,8 @@ CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config)
       timeOrbit(w, config, data.series->geometry(), [&](int f, bool) { show(f % data.phases()); });
   r.uploadsTotal = data.phases();
   r.gpuBytes = data.phaseBytes * data.phases();
+  r.stateBytes = vtkMapperStateBytes(config) * data.phases();
   r.lastFrame = pixels(w, config);
-  r.residentGrowth = growthSince(residentBefore);
   return r;
 }
 
@@ -408,13 +418,13 @@ CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::str
     if (r.dataset != dataset || r.mode != "dynamic") continue;
     if (r.mapper == "hwrc") {
       s.gpuBytesHwrc = r.gpuBytes;
-      s.residentHwrc = r.residentGrowth;
+      s.stateBytesHwrc = r.stateBytes;
     } else if (r.mapper == "vtk-swap") {
       s.gpuBytesVtkSwap = r.gpuBytes;
-      s.residentVtkSwap = r.residentGrowth;
+      s.stateBytesVtkSwap = r.stateBytes;
     } else if (r.mapper == "vtk-visibility") {
       s.gpuBytesVtkVisibility = r.gpuBytes;
-      s.residentVtkVisibility = r.residentGrowth;
+      s.stateBytesVtkVisibility = r.stateBytes;
     }
   }
   s.dynamicVsStaticStreaming =

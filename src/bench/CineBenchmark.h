@@ -47,10 +47,12 @@ struct CineRecord {
   int uploadsTotal = 0;  // hwrc: GetVolumeUploadCount() after the run; vtk: uploads
   std::size_t gpuBytes =
       0;  // hwrc: GetPhaseTextureBytes(); vtk: int16 bytes of the phases it holds
-  // Growth of the process's resident memory from before the window was made to after the timed
-  // orbit: on llvmpipe, the textures and per-mapper state (transfer-function tables, depth
-  // texture, shader state) the idiom holds, plus the window's own buffers. May be negative.
-  long long residentGrowth = 0;
+  // Estimated GPU bytes of mapper state besides the phase textures, per mapper as its source
+  // allocates it, times the mappers the idiom keeps: hwrc one pre-integration table (512^2
+  // RGBA32F), one classification table (4096 RGBA32F), one window-sized 32-bit depth texture and
+  // one 8-bit skip grid; VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper one window-sized 32-bit depth
+  // texture and its colour and opacity tables (1024 float RGB + 1024 float) per mapper.
+  std::size_t stateBytes = 0;
   std::string residency;        // hwrc: GetPhaseResidency()
   int prefetchedUploads = 0;    // hwrc: of uploadsTotal, those from pixel buffers filled ahead
   double emptyBlocks = 0;       // hwrc: mean fraction of blocks the skip grid marked empty
@@ -69,9 +71,10 @@ struct CineSummary {
   double dynamicVsStaticHwrc = 0;
   double hwrcVsVtkSwapDynamic = 0;
   double hwrcVsVtkVisibilityDynamic = 0;  // the informed VTK idiom: one mapper per phase
-  // Per idiom (hwrc resident, vtk-swap, vtk-visibility): texture bytes and resident growth.
+  // Per idiom (hwrc resident, vtk-swap, vtk-visibility): phase texture bytes and the estimated
+  // bytes of mapper state (CineRecord::stateBytes).
   std::size_t gpuBytesHwrc = 0, gpuBytesVtkSwap = 0, gpuBytesVtkVisibility = 0;
-  long long residentHwrc = 0, residentVtkSwap = 0, residentVtkVisibility = 0;
+  std::size_t stateBytesHwrc = 0, stateBytesVtkSwap = 0, stateBytesVtkVisibility = 0;
   double dynamicVsStaticStreaming = 0;
   double prefetchVsSyncStreamingDynamic = 0;  // hwrc-streaming / hwrc-streaming-sync, dynamic
   double interpolatedVsNearestDynamic = 0;    // hwrc-interpolated dynamic / hwrc dynamic

@@ -120,7 +120,10 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   EXPECT_EQ(s.gpuBytesHwrc, 4 * phaseBytes);
   EXPECT_EQ(s.gpuBytesVtkSwap, phaseBytes);
   EXPECT_EQ(s.gpuBytesVtkVisibility, 4 * phaseBytes);
-  EXPECT_EQ(s.residentVtkVisibility, row(rs, "vtk-visibility", "dynamic").residentGrowth);
+  // One mapper per phase holds a window-sized 32-bit depth texture and its tables per phase.
+  const std::size_t vtkState = 4u * 64 * 64 + 1024 * 16;
+  EXPECT_EQ(s.stateBytesVtkSwap, vtkState);
+  EXPECT_EQ(s.stateBytesVtkVisibility, 4 * vtkState);
   EXPECT_GT(s.dynamicVsStaticStreaming, 0.0);
   EXPECT_GT(s.interpolatedVsNearestDynamic, 0.0);
   EXPECT_GT(s.prefetchVsSyncStreamingDynamic, 0.0);
