@@ -15,6 +15,8 @@ target_link_libraries(cardio_io PUBLIC cardio_core cardio_ecg
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage OpenEXR::OpenEXR ZLIB::ZLIB
   ${DICOM_LIBRARIES} gdcmCommon)
 target_include_directories(cardio_io PRIVATE ${DICOM_INCLUDE_DIRS} ${GDCM_INCLUDE_DIRS})
+# Where PresetLibrary finds data/presets unless CARDIO4D_DATA_DIR is set at run time.
+target_compile_definitions(cardio_io PRIVATE CARDIO4D_DATA_DIR="${CARDIO4D_DATA_DIR}")
 
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
 add_library(cardio_render STATIC ${RENDER_SOURCES})

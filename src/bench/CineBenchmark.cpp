@@ -19,15 +19,18 @@
 #include <vtkVolumeProperty.h>
 
 #include "core/ImageError.h"
+#include "core/Median.h"
 #include "core/PhaseSeries.h"
 #include "core/TemporalBlend.h"
 #include "io/SeriesLoader.h"
 #include "io/VtkImageConversion.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
+#include "render/RaycastTransferTables.h"
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 
@@ -53,12 +56,6 @@ struct CineData {
   std::size_t phaseBytes = 0;
   int phases() const { return static_cast<int>(series->size()); }
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // One off-screen window per run, so no run inherits another's GPU state.
 struct CineWindow {
@@ -107,6 +104,23 @@ double rmse(const std::vector<unsigned char>& a, const std::vector<unsigned char
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
   return std::sqrt(sum / a.size());
+}
+
+std::size_t depthTextureBytes(const CineSuiteConfig& config) {
+  return 4u * static_cast<std::size_t>(config.width) * config.height;
+}
+
+std::size_t hwrcStateBytes(const CineData& data, const CineSuiteConfig& config) {
+  const std::size_t pre = RaycastTransferTables::kPreIntegrationSize;
+  const auto& d = data.series->geometry().dimensions;
+  std::size_t blocks = 1;
+  for (int a = 0; a < 3; ++a) blocks *= (d[a] + 7) / 8;
+  return 16 * (pre * pre + RaycastTransferTables::kClassificationSize) + depthTextureBytes(config) +
+         blocks;
+}
+
+std::size_t vtkMapperStateBytes(const CineSuiteConfig& config) {
+  return depthTextureBytes(config) + 1024 * (12 + 4);
 }
 
 CineRecord baseRecord(const CineData& data, const CineSuiteConfig& config, const char* mapper,
@@ -172,6 +186,7 @@ CineRecord runHwrc(const CineData& data, const CineSuiteConfig& config, const Hw
   r.residency = mapper->GetPhaseResidency();
   r.prefetchedUploads = mapper->GetPrefetchedUploadCount();
   r.emptyBlocks = (emptySum + mapper->GetEmptyBlockFraction()) / config.frames;
+  r.stateBytes = hwrcStateBytes(data, config);
   r.lastFrame = pixels(w, config);
   return r;
 }
@@ -205,6 +220,7 @@ CineRecord runVtkSwap(const CineData& data, const CineSuiteConfig& config, bool 
   });
   r.uploadsTotal = r.uploads;
   r.gpuBytes = data.phaseBytes;
+  r.stateBytes = vtkMapperStateBytes(config);
   r.lastFrame = pixels(w, config);
   return r;
 }
@@ -237,6 +253,7 @@ CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config)
       timeOrbit(w, config, data.series->geometry(), [&](int f, bool) { show(f % data.phases()); });
   r.uploadsTotal = data.phases();
   r.gpuBytes = data.phaseBytes * data.phases();
+  r.stateBytes = vtkMapperStateBytes(config) * data.phases();
   r.lastFrame = pixels(w, config);
   return r;
 }
@@ -244,7 +261,7 @@ CineRecord runVtkVisibility(const CineData& data, const CineSuiteConfig& config)
 CineData loadCineData(const BenchmarkDataset& dataset, const std::string& preset) {
   CineData data;
   data.name = dataset.name;
-  data.tf = TransferFunction::preset(preset);
+  data.tf = transferFunctionPreset(preset);
   data.series = std::make_shared<const PhaseSeries>(loadSeries(dataset.input, dataset.nan));
   if (data.series->empty())
     throw std::invalid_argument("bench 4d: " + dataset.input + " has no phases");
@@ -312,6 +329,11 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
                                      const std::function<void(const CineRecord&)>& onRecord,
                                      const std::function<void(const std::string&)>& progress) {
   validate(config);
+  const bool gridWithoutHwrc =
+      std::find(config.rows.begin(), config.rows.end(), "hwrc-phase-grid") != config.rows.end() &&
+      std::find(config.rows.begin(), config.rows.end(), "hwrc") == config.rows.end();
+  if (gridWithoutHwrc)
+    throw std::invalid_argument("bench 4d: the hwrc-phase-grid row is checked against hwrc's");
   std::vector<CineRecord> records;
   for (const auto& dataset : config.datasets) {
     progress("loading " + dataset.name + " (" + dataset.input + ")");
@@ -324,7 +346,12 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
       records.push_back(std::move(r));
     };
     // Dynamic rows carry their upload cost: the same mapper's dynamic ms minus its static ms.
+    auto wanted = [&](const std::string& row) {
+      return config.rows.empty() ||
+             std::find(config.rows.begin(), config.rows.end(), row) != config.rows.end();
+    };
     auto pair = [&](const std::function<CineRecord(bool)>& run, const std::string& what) {
+      if (!wanted(what)) return 0.0;
       progress(data.name + ": " + what + " static");
       CineRecord still = run(false);
       keep(still);
@@ -366,9 +393,10 @@ std::vector<CineRecord> runCineSuite(const CineSuiteConfig& config,
         "hwrc-phase-grid");
     const double swapStaticMs =
         pair([&](bool dyn) { return runVtkSwap(data, config, dyn); }, "vtk-swap");
+    if (!wanted("vtk-visibility")) continue;
     progress(data.name + ": vtk-visibility dynamic");
     CineRecord visible = runVtkVisibility(data, config);
-    visible.msUpload = std::max(0.0, visible.ms - swapStaticMs);
+    visible.msUpload = swapStaticMs > 0 ? std::max(0.0, visible.ms - swapStaticMs) : 0.0;
     keep(visible);
   }
   return records;
@@ -385,6 +413,20 @@ CineSummary summarizeCine(const std::vector<CineRecord>& records, const std::str
   s.dataset = dataset;
   s.dynamicVsStaticHwrc = ratio(fps("hwrc", "dynamic"), fps("hwrc", "static"));
   s.hwrcVsVtkSwapDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-swap", "dynamic"));
+  s.hwrcVsVtkVisibilityDynamic = ratio(fps("hwrc", "dynamic"), fps("vtk-visibility", "dynamic"));
+  for (const auto& r : records) {
+    if (r.dataset != dataset || r.mode != "dynamic") continue;
+    if (r.mapper == "hwrc") {
+      s.gpuBytesHwrc = r.gpuBytes;
+      s.stateBytesHwrc = r.stateBytes;
+    } else if (r.mapper == "vtk-swap") {
+      s.gpuBytesVtkSwap = r.gpuBytes;
+      s.stateBytesVtkSwap = r.stateBytes;
+    } else if (r.mapper == "vtk-visibility") {
+      s.gpuBytesVtkVisibility = r.gpuBytes;
+      s.stateBytesVtkVisibility = r.stateBytes;
+    }
+  }
   s.dynamicVsStaticStreaming =
       ratio(fps("hwrc-streaming", "dynamic"), fps("hwrc-streaming", "static"));
   s.prefetchVsSyncStreamingDynamic =

@@ -22,6 +22,8 @@ struct CineSuiteConfig {
   int frames = 40;  // timed orbit frames, azimuth stepping 360/frames degrees
   int warmup = 3;   // untimed frames before them
   double step = 0.5;
+  // The rows to run (names as in CineRecord::mapper); empty: all. hwrc-phase-grid needs hwrc.
+  std::vector<std::string> rows;
 
   // phantom (default size) with 10 and 20 phases; `large` adds 512x512x256 with 10 and 20
   // phases (about 8 GB of memory and 15 minutes on llvmpipe).
@@ -43,7 +45,14 @@ struct CineRecord {
   double msUpload = 0;   // dynamic ms minus the same mapper's static ms (0 for static rows)
   int uploads = 0;       // during the timed frames: hwrc 3D texture uploads, vtk-swap input swaps
   int uploadsTotal = 0;  // hwrc: GetVolumeUploadCount() after the run; vtk: uploads
-  std::size_t gpuBytes = 0;     // hwrc: GetPhaseTextureBytes(); vtk: bytes of the images it holds
+  std::size_t gpuBytes =
+      0;  // hwrc: GetPhaseTextureBytes(); vtk: int16 bytes of the phases it holds
+  // Estimated GPU bytes of mapper state besides the phase textures, per mapper as its source
+  // allocates it, times the mappers the idiom keeps: hwrc one pre-integration table (512^2
+  // RGBA32F), one classification table (4096 RGBA32F), one window-sized 32-bit depth texture and
+  // one 8-bit skip grid; VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper one window-sized 32-bit depth
+  // texture and its colour and opacity tables (1024 float RGB + 1024 float) per mapper.
+  std::size_t stateBytes = 0;
   std::string residency;        // hwrc: GetPhaseResidency()
   int prefetchedUploads = 0;    // hwrc: of uploadsTotal, those from pixel buffers filled ahead
   double emptyBlocks = 0;       // hwrc: mean fraction of blocks the skip grid marked empty
@@ -61,6 +70,11 @@ struct CineSummary {
   std::string dataset;
   double dynamicVsStaticHwrc = 0;
   double hwrcVsVtkSwapDynamic = 0;
+  double hwrcVsVtkVisibilityDynamic = 0;  // the informed VTK idiom: one mapper per phase
+  // Per idiom (hwrc resident, vtk-swap, vtk-visibility): phase texture bytes and the estimated
+  // bytes of mapper state (CineRecord::stateBytes).
+  std::size_t gpuBytesHwrc = 0, gpuBytesVtkSwap = 0, gpuBytesVtkVisibility = 0;
+  std::size_t stateBytesHwrc = 0, stateBytesVtkSwap = 0, stateBytesVtkVisibility = 0;
   double dynamicVsStaticStreaming = 0;
   double prefetchVsSyncStreamingDynamic = 0;  // hwrc-streaming / hwrc-streaming-sync, dynamic
   double interpolatedVsNearestDynamic = 0;    // hwrc-interpolated dynamic / hwrc dynamic

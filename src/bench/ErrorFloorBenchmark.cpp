@@ -13,6 +13,7 @@
 #include <vtkNew.h>
 
 #include "core/ImageError.h"
+#include "io/PresetLibrary.h"
 #include "io/SeriesLoader.h"
 #include "render/OffscreenRender.h"
 
@@ -430,7 +431,7 @@ void measureFloors(const FloorSuiteConfig& config, const BenchmarkDataset& datas
   progress("loading " + dataset.name + " (" + dataset.input + ")");
   const PhaseSeries series = loadSeries(dataset.input);
   const Volume& volume = series.phase(0).volume;
-  const TransferFunction tf = TransferFunction::preset(config.preset);
+  const TransferFunction tf = transferFunctionPreset(config.preset);
   RenderRequest request;
   request.width = config.width;
   request.height = config.height;

@@ -21,6 +21,7 @@
 #include <vtkVolumeProperty.h>
 
 #include "core/ExactRaycaster.h"
+#include "core/Median.h"
 #include "io/VtkImageConversion.h"
 #include "render/FloatTarget.h"
 #include "render/VtkVolumeProperty.h"
@@ -42,8 +43,7 @@ double medianMilliseconds(int repeats, Render render) {
     render();
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
+  return median(ms);
 }
 
 RenderResult renderSoftware(const Volume& volume, const TransferFunction& tf,
@@ -198,7 +198,7 @@ RenderResult renderVtkGpu(const Volume& volume, const TransferFunction& tf,
   mapper->SetAutoAdjustSampleDistances(0);
   mapper->SetLockSampleDistanceToInputSpacing(0);
   mapper->SetSampleDistance(stepMm(volume, request));
-  mapper->SetUseJittering(0);
+  mapper->SetUseJittering(request.jitter);  // VTK 9.1 ends rays at a fixed 1 - 1/255
   return renderWithVtk(volume, tf, request, mapper, false);
 }
 

@@ -199,7 +199,9 @@ TEST(EcgLive, ARecordPlayedAtRealSpeedStreams) {
   const json summary = json::parse(r.lines.back());
   EXPECT_EQ(summary["source_state"], "running");
   EXPECT_GE(summary["beats"].get<int>(), 3);  // 208 runs at about 100 bpm
-  EXPECT_LE(summary["duration_s"].get<double>(), 3.0);
+  // Played at real speed, 3 s of streaming hold about 3 s of the 300 s record (a read's worth
+  // more under load), never the whole record as speed=max would.
+  EXPECT_LE(summary["duration_s"].get<double>(), 3.25);
 }
 
 }  // namespace

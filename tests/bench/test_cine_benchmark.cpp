@@ -23,6 +23,7 @@
 #include "render/SharedXDisplay.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
+#include "io/PresetLibrary.h"
 
 namespace cardio {
 namespace {
@@ -112,6 +113,17 @@ TEST(CineBenchmark, TinySuiteGivesEveryRowWithItsUploadCounts) {
   const CineSummary s = summarizeCine(rs, "tiny");
   EXPECT_GT(s.dynamicVsStaticHwrc, 0.0);
   EXPECT_GT(s.hwrcVsVtkSwapDynamic, 0.0);
+  // The informed VTK idiom (one mapper per phase) stands beside the swap, with each idiom's
+  // memory: N phase textures for hwrc and vtk-visibility, one for vtk-swap.
+  EXPECT_DOUBLE_EQ(s.hwrcVsVtkVisibilityDynamic,
+                   row(rs, "hwrc", "dynamic").fps() / row(rs, "vtk-visibility", "dynamic").fps());
+  EXPECT_EQ(s.gpuBytesHwrc, 4 * phaseBytes);
+  EXPECT_EQ(s.gpuBytesVtkSwap, phaseBytes);
+  EXPECT_EQ(s.gpuBytesVtkVisibility, 4 * phaseBytes);
+  // One mapper per phase holds a window-sized 32-bit depth texture and its tables per phase.
+  const std::size_t vtkState = 4u * 64 * 64 + 1024 * 16;
+  EXPECT_EQ(s.stateBytesVtkSwap, vtkState);
+  EXPECT_EQ(s.stateBytesVtkVisibility, 4 * vtkState);
   EXPECT_GT(s.dynamicVsStaticStreaming, 0.0);
   EXPECT_GT(s.interpolatedVsNearestDynamic, 0.0);
   EXPECT_GT(s.prefetchVsSyncStreamingDynamic, 0.0);
@@ -175,7 +187,7 @@ double rmse(const std::vector<double>& a, const std::vector<double>& b) {
 // phase (neighbouring phases differ by 3-6/255 RMSE here) and a per-frame re-upload.
 TEST(CineBenchmark, DynamicFrameOfPhaseKIsTheImageOfPhaseK) {
   auto series = std::make_shared<const PhaseSeries>(loadSeries("phantom:size=48,phases=4"));
-  const auto tf = TransferFunction::preset("cardiac");
+  const auto tf = transferFunctionPreset("cardiac");
   Frame cine(tf, series->geometry());
   cine.mapper->SetPhaseSeries(series);
   const std::vector<int> order{0, 1, 2, 3, 2, 0};

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/ExactRaycaster.h"
+#include "support/ShippedPreset.h"
 
 using namespace cardio;
 
@@ -312,7 +313,7 @@ TEST(ExactRaycaster, AgreesWithBruteForceQuadratureOnARandomVolume) {
         const bool border = i == 0 || j == 0 || k == 0 || i == 6 || j == 5 || k == 7;
         v.at(i, j, k) = static_cast<int16_t>(border ? -1000 : hu(rng));
       }
-  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const TransferFunction tf = shippedPreset("cardiac");
   const ExactRaycaster exact(v, tf);
   std::normal_distribution<double> n(0, 1);
   for (int trial = 0; trial < 6; ++trial) {
@@ -388,7 +389,7 @@ TEST(ExactRaycaster, RefusesBadSettingsAndGeometry) {
   VolumeGeometry g;
   g.dimensions = {4, 4, 4};
   const Volume v(g);
-  const ExactRaycaster exact(v, TransferFunction::preset("cardiac"));
+  const ExactRaycaster exact(v, shippedPreset("cardiac"));
   const RayCamera camera({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 5, 0, 0, 0, 1}, 4, 4);
   ExactSettings s;
   s.tolerance = 0.0;
@@ -399,6 +400,5 @@ TEST(ExactRaycaster, RefusesBadSettingsAndGeometry) {
   VolumeGeometry bad = g;
   bad.spacing[0] = 0.0;
   const Volume badVolume(bad);
-  EXPECT_THROW(ExactRaycaster(badVolume, TransferFunction::preset("cardiac")),
-               std::invalid_argument);
+  EXPECT_THROW(ExactRaycaster(badVolume, shippedPreset("cardiac")), std::invalid_argument);
 }

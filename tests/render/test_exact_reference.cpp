@@ -8,6 +8,7 @@
 #include <vtkCamera.h>
 
 #include "core/ImageError.h"
+#include "io/PresetLibrary.h"
 #include "io/SeriesLoader.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
@@ -36,7 +37,7 @@ RenderRequest request(const std::string& mapper) {
 
 TEST(ExactReference, ReferenceIsWithinATenthOfAGreyLevelOfExact) {
   for (const std::string preset : {"cardiac", "bone"}) {
-    const TransferFunction tf = TransferFunction::preset(preset);
+    const TransferFunction tf = transferFunctionPreset(preset);
     const RgbaImage exact = renderImage(smallPhantom(), tf, request("exact"));
     const RgbaImage reference = renderImage(smallPhantom(), tf, request("reference"));
     const ImageError e = ImageError::footprint(reference, exact);
@@ -51,7 +52,7 @@ TEST(ExactReference, TheTableSizeIsWhatSeparatedThem) {
   // At 512 bins of 8 HU (the renderers' kPreIntegrationSize) the reference is several times
   // further from EXACT than at kReferencePreIntegrationSize: the table's binning of the TF's
   // kinks, not the sample schedule, was the reference's error on the cardiac preset.
-  const TransferFunction tf = TransferFunction::preset("cardiac");
+  const TransferFunction tf = transferFunctionPreset("cardiac");
   const RenderRequest r = request("reference");
   const RgbaImage exact = renderImage(smallPhantom(), tf, request("exact"));
   const RayCamera camera = rayCamera(makeCamera(smallPhantom().geometry(), r.view), 100, 100);
@@ -80,7 +81,7 @@ TEST(ExactReference, MipIsAtLeastTheSampledMaximum) {
   // 1/16 voxel sampling misses little of it.
   RenderRequest r = request("exact");
   r.blend = BlendMode::Mip;
-  const TransferFunction tf = TransferFunction::preset("bone");
+  const TransferFunction tf = transferFunctionPreset("bone");
   const RgbaImage exact = renderImage(smallPhantom(), tf, r);
   r.mapper = "reference";
   const RgbaImage reference = renderImage(smallPhantom(), tf, r);
