@@ -28,7 +28,7 @@ vtk_module_autoinit(TARGETS cardio_render MODULES
 # Benchmark drivers, tables and plots: above render, so the engine never depends on them.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_library(cardio_bench STATIC ${BENCH_SOURCES})
-target_link_libraries(cardio_bench PUBLIC cardio_render)
+target_link_libraries(cardio_bench PUBLIC cardio_render VTK::ImagingCore)
 vtk_module_autoinit(TARGETS cardio_bench MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
   VTK::RenderingFreeType)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
+#include "MprBench.h"
 #include "NanOption.h"
 #include "Command.h"
 #include "bench/BenchmarkPlot.h"
@@ -40,7 +41,10 @@ const char* kUsage =
     "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n"
     "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
-    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n";
+    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
+    "--suite mpr [--head PATH] [--repeats N] [--frames N] [--phantom OPTIONS]: ms per 512x512\n"
+    "reslice, thin and 10 mm slab, axial and oblique, CPU and GPU against vtkImageReslice\n"
+    "(max |HU| difference), then the 4D cine of three views in frames/s (docs/MPR.md).\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -368,6 +372,7 @@ int runBench(const std::vector<std::string>& argv) {
   const bool json = args.has("json");
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
+  if (args.value("suite", "") == "mpr") return runMprBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -399,7 +404,8 @@ int runBench(const std::vector<std::string>& argv) {
       }
       config = RaycastSuiteConfig::full(head);
     } else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
+      throw UsageError("unknown suite '" + suite +
+                       "' (known: raycast, quick, 4d, interpolation, mpr)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

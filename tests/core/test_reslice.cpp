@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "core/PhaseSeries.h"
 #include "core/ResliceLattice.h"
@@ -197,10 +198,8 @@ TEST(Reslicer, NearestTakesTheClosestVoxel) {
     }
 }
 
-TEST(Reslicer, SlabsAreTheMaxMinAndMeanOfThinSlicesAcrossThem) {
-  const Volume v = randomVolume(rotation(0.2, -0.3), 9);
-  const ReslicePlane plane =
-      ReslicePlane::oblique(v.geometry().voxelToWorld({11, 9, 5}), {0.1, 0.4, 1}, 0.5, 11, 9);
+// The slabs of `plane` through `v` against the thin slices at the slab's sample depths.
+void expectSlabsAreFoldsOfThinSlices(const Volume& v, const ReslicePlane& plane) {
   const double thickness = 4.0;
   // At most half the smallest spacing (0.7 mm) apart: 4 / 0.35 = 11.4 -> 12 gaps, 13 samples.
   const int samples = 13;
@@ -214,8 +213,9 @@ TEST(Reslicer, SlabsAreTheMaxMinAndMeanOfThinSlicesAcrossThem) {
     const Vec3 n = plane.normal();
     const Vec3 c = {plane.centre()[0] + depth * n[0], plane.centre()[1] + depth * n[1],
                     plane.centre()[2] + depth * n[2]};
-    thin.push_back(Reslicer().reslice(
-        v, ReslicePlane(c, plane.right(), plane.up(), 0.5, 0.5, plane.width(), plane.height())));
+    thin.push_back(
+        Reslicer().reslice(v, ReslicePlane(c, plane.right(), plane.up(), plane.spacingX(),
+                                           plane.spacingY(), plane.width(), plane.height())));
   }
   Reslicer::Options o;
   o.slabMm = thickness;
@@ -240,6 +240,39 @@ TEST(Reslicer, SlabsAreTheMaxMinAndMeanOfThinSlicesAcrossThem) {
     }
   // The slab is not a thin slice: the MIP lies above the mid slice somewhere.
   EXPECT_GT(SliceImage::maxAbsDifference(mip, thin[samples / 2]), 100.0);
+}
+
+TEST(Reslicer, SlabsAreTheMaxMinAndMeanOfThinSlicesAcrossThem) {
+  const Volume oblique = randomVolume(rotation(0.2, -0.3), 9);
+  expectSlabsAreFoldsOfThinSlices(
+      oblique, ReslicePlane::oblique(oblique.geometry().voxelToWorld({11, 9, 5}), {0.1, 0.4, 1},
+                                     0.5, 11, 9));
+  // Axis-aligned (the separable path), between voxel centres.
+  const Volume aligned = randomVolume(identityMatrix(), 9);
+  expectSlabsAreFoldsOfThinSlices(
+      aligned,
+      ReslicePlane::axial(aligned.geometry().voxelToWorld({10.3, 8.6, 5.2}), 0.37, 23, 19));
+  expectSlabsAreFoldsOfThinSlices(
+      aligned,
+      ReslicePlane::sagittal(aligned.geometry().voxelToWorld({10.3, 8.6, 5.2}), 0.41, 17, 9));
+}
+
+TEST(Reslicer, AxisAlignedBetweenVoxelCentresIsTrilinear) {
+  const Volume v = randomVolume(identityMatrix(), 4);
+  for (const std::string name : {"axial", "coronal", "sagittal"}) {
+    // Centred near a corner, so part of the plane is padding.
+    for (const Vec3 at : {Vec3{10.3, 8.6, 5.2}, Vec3{1.2, 2.7, 0.4}}) {
+      const ReslicePlane plane =
+          ReslicePlane::named(name, v.geometry().voxelToWorld(at), 0.37, 31, 27);
+      const SliceImage s = Reslicer().reslice(v, plane);
+      for (int y = 0; y < plane.height(); ++y)
+        for (int x = 0; x < plane.width(); ++x) {
+          const Vec3 ijk = voxelIndex(v.geometry(), plane.pixelCentre(x, y));
+          ASSERT_EQ(s.inside(x, y), insideExtent(v, ijk)) << name << x << "," << y;
+          ASSERT_NEAR(s.at(x, y), s.inside(x, y) ? trilinear(v, ijk) : -1024.0, 1e-3);
+        }
+    }
+  }
 }
 
 TEST(Reslicer, OutsideTheVolumeIsPadding) {
@@ -274,10 +307,7 @@ TEST(Reslicer, OutsideTheVolumeIsPadding) {
   EXPECT_EQ(far.at(3, 3), -1024.0f);
 }
 
-TEST(Reslicer, ACardiacTimeBlendsTheBracketingPhases) {
-  const Volume a = randomVolume(identityMatrix(), 1), b = randomVolume(identityMatrix(), 2);
-  const ReslicePlane plane =
-      ReslicePlane::oblique(a.geometry().voxelToWorld({11, 9, 5}), {0.3, 0.2, 1}, 0.5, 13, 11);
+void expectTheBlendOfTheTwoPhases(const Volume& a, const Volume& b, const ReslicePlane& plane) {
   const double w = 0.3;
   const SliceImage blended = Reslicer().reslice(a, b, w, plane);
   const SliceImage ra = Reslicer().reslice(a, plane), rb = Reslicer().reslice(b, plane);
@@ -294,6 +324,14 @@ TEST(Reslicer, ACardiacTimeBlendsTheBracketingPhases) {
   const SliceImage atTime = Reslicer().reslice(series, 0.15, plane);  // 30 % of the way to b
   EXPECT_LT(SliceImage::maxAbsDifference(atTime, blended), 1e-3);
   EXPECT_THROW(Reslicer().reslice(a, b, 1.5, plane), std::invalid_argument);
+}
+
+TEST(Reslicer, ACardiacTimeBlendsTheBracketingPhases) {
+  const Volume a = randomVolume(identityMatrix(), 1), b = randomVolume(identityMatrix(), 2);
+  for (const ReslicePlane& plane :
+       {ReslicePlane::oblique(a.geometry().voxelToWorld({11, 9, 5}), {0.3, 0.2, 1}, 0.5, 13, 11),
+        ReslicePlane::axial(a.geometry().voxelToWorld({11.2, 9.3, 5.6}), 0.5, 13, 11)})
+    expectTheBlendOfTheTwoPhases(a, b, plane);
 }
 
 TEST(Reslicer, ThreadsDoNotChangeTheImage) {

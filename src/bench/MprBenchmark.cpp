@@ -1,0 +1,276 @@
+#include "bench/MprBenchmark.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkImageReslice.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+#include <vtkTextureObject.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "core/ResliceLattice.h"
+#include "core/Reslicer.h"
+#include "io/SeriesLoader.h"
+#include "io/VtkImageConversion.h"
+#include "render/GpuReslicer.h"
+#include "render/OffscreenContext.h"
+#include "render/PhaseTextureSet.h"
+
+namespace cardio {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// vtkImageReslice set up as an expert would for the same lattice: the image without its
+// direction matrix (vtkImageReslice 9.1 ignores it), so the plane goes into the image's own frame
+// (world' = origin + D^T (world - origin)); reslice axes = the columns right, up, normal through
+// pixel (0, 0); output spacing = pixel spacing and the slab sample spacing; the slab centred on
+// the plane with SlabNumberOfSlices samples; float output, -1024 HU background, two threads.
+class VtkReslice {
+ public:
+  VtkReslice(const Volume& volume, int threads, bool optimised) : geometry_(volume.geometry()) {
+    image_ = toVtkImage(volume);
+    const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    image_->SetDirectionMatrix(identity);
+    reslice_->SetInputData(image_);
+    reslice_->SetInterpolationModeToLinear();
+    reslice_->SetOutputScalarType(VTK_FLOAT);
+    reslice_->SetBackgroundLevel(-1024.0);
+    reslice_->SetNumberOfThreads(threads);
+    reslice_->SetOutputOrigin(0, 0, 0);
+    reslice_->SetOptimization(optimised);
+  }
+
+  void setup(const ReslicePlane& plane, SlabMode mode, const ResliceLattice& lattice) {
+    vtkNew<vtkMatrix4x4> axes;
+    const Vec3 columns[4] = {inImageFrame(plane.right(), false), inImageFrame(plane.up(), false),
+                             inImageFrame(plane.normal(), false),
+                             inImageFrame(plane.pixelCentre(0, 0), true)};
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) axes->SetElement(r, c, columns[c][r]);
+    reslice_->SetResliceAxes(axes);
+    reslice_->SetOutputSpacing(plane.spacingX(), plane.spacingY(),
+                               lattice.samples > 1 ? lattice.sampleSpacingMm : 1.0);
+    reslice_->SetOutputExtent(0, plane.width() - 1, 0, plane.height() - 1, 0, 0);
+    reslice_->SetSlabNumberOfSlices(lattice.samples);
+    if (mode == SlabMode::Mean)
+      reslice_->SetSlabModeToMean();
+    else if (mode == SlabMode::MinIp)
+      reslice_->SetSlabModeToMin();
+    else
+      reslice_->SetSlabModeToMax();
+  }
+  void run() {
+    reslice_->Modified();
+    reslice_->Update();
+  }
+  SliceImage image(int width, int height) const {
+    SliceImage s(width, height, -1024.0f);
+    const auto* v = static_cast<const float*>(
+        reslice_->GetOutput()->GetPointData()->GetScalars()->GetVoidPointer(0));
+    std::copy(v, v + s.pixelCount(), s.data());
+    return s;
+  }
+
+ private:
+  Vec3 inImageFrame(const Vec3& v, bool point) const {
+    const Vec3& o = geometry_.origin;
+    Vec3 d = point ? Vec3{v[0] - o[0], v[1] - o[1], v[2] - o[2]} : v;
+    Vec3 out;
+    for (int c = 0; c < 3; ++c) {
+      out[c] = point ? o[c] : 0.0;
+      for (int r = 0; r < 3; ++r) out[c] += geometry_.direction[r][c] * d[r];
+    }
+    return out;
+  }
+  VolumeGeometry geometry_;
+  vtkSmartPointer<vtkImageData> image_;
+  vtkNew<vtkImageReslice> reslice_;
+};
+
+struct Case {
+  std::string view, slab;
+  SlabMode mode;
+};
+
+ReslicePlane benchPlane(const std::string& view, const VolumeGeometry& g, const MprSuiteConfig& c) {
+  const Vec3 centre = g.voxelToWorld(
+      {0.5 * (g.dimensions[0] - 1), 0.5 * (g.dimensions[1] - 1), 0.5 * (g.dimensions[2] - 1)});
+  if (view == "axial") return ReslicePlane::axial(centre, c.spacingMm, c.size, c.size);
+  return ReslicePlane::oblique(centre, {0.3, 0.2, 1.0}, c.spacingMm, c.size, c.size);
+}
+
+// Median ms of each of `runs`, timed in rounds (one run of each per round, after a warm-up
+// round), so that a change of load on a shared machine falls on all of them alike.
+std::vector<double> interleavedMedians(int repeats,
+                                       const std::vector<std::function<void()>>& runs) {
+  for (const auto& run : runs) run();  // warm-up: first touch, shader compile, texture upload
+  std::vector<std::vector<double>> ms(runs.size());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const auto t0 = Clock::now();
+      runs[k]();
+      ms[k].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+  std::vector<double> medians;
+  for (auto& m : ms) {
+    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
+    medians.push_back(m[m.size() / 2]);
+  }
+  return medians;
+}
+
+void runStatic(const MprSuiteConfig& config, const Volume& volume, std::vector<MprRecord>& rows,
+               const std::function<void(const MprRecord&)>& onRow) {
+  // vtkImageReslice as configured by default (optimised for axis-aligned axes) and its general
+  // path, the reference image: the optimised path samples axis-aligned slabs differently.
+  VtkReslice vtk(volume, config.threads, true), general(volume, config.threads, false);
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<PhaseTextureSet> textures;
+  std::unique_ptr<GpuReslicer> gpu;
+  if (config.gpu) {
+    auto one = std::make_shared<PhaseSeries>();
+    one->add(volume, 0.0, config.input);
+    context = std::make_unique<OffscreenContext>();
+    textures = std::make_unique<PhaseTextureSet>(one);
+    gpu = std::make_unique<GpuReslicer>();
+  }
+  const Case cases[] = {{"axial", "thin", SlabMode::Thin}, {"axial", "mip", SlabMode::Mip},
+                        {"axial", "mean", SlabMode::Mean}, {"oblique", "thin", SlabMode::Thin},
+                        {"oblique", "mip", SlabMode::Mip}, {"oblique", "mean", SlabMode::Mean}};
+  for (const Case& c : cases) {
+    const ReslicePlane plane = benchPlane(c.view, volume.geometry(), config);
+    Reslicer::Options o;
+    o.mode = c.mode;
+    o.slabMm = c.mode == SlabMode::Thin ? 0.0 : config.slabMm;
+    o.threads = config.threads;
+    const ResliceLattice lattice =
+        ResliceLattice::build(volume.geometry(), plane, o.slabMm, o.mode);
+    vtk.setup(plane, c.mode, lattice);
+    general.setup(plane, c.mode, lattice);
+    const Reslicer cpu(o);
+    if (gpu) gpu->setOptions(o);
+    SliceImage ours, onGpu;
+    std::vector<std::function<void()>> runs = {[&] { vtk.run(); }, [&] { general.run(); },
+                                               [&] { ours = cpu.reslice(volume, plane); }};
+    if (gpu)
+      runs.push_back([&] { onGpu = gpu->reslicePhase(context->window(), *textures, 0, plane); });
+    const std::vector<double> ms = interleavedMedians(config.repeats, runs);
+    const SliceImage reference = general.image(plane.width(), plane.height());
+    const SliceImage* images[4] = {nullptr, &reference, &ours, &onGpu};
+    const SliceImage optimised = vtk.image(plane.width(), plane.height());
+    images[0] = &optimised;
+    const char* paths[4] = {"vtk", "vtk-general", "cpu", "gpu"};
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      const MprRecord r{c.view,
+                        c.slab,
+                        paths[k],
+                        ms[k],
+                        SliceImage::maxAbsDifference(*images[k], reference),
+                        lattice.samples};
+      rows.push_back(r);
+      onRow(r);
+    }
+  }
+  if (gpu) {
+    gpu->release(context->window());
+    textures->release(context->window());
+  }
+}
+
+// Three views through the series' centre at a cardiac time advancing 1 / frames of R-R a frame.
+MprCineRecord runCine(const MprSuiteConfig& config, const std::string& path,
+                      const std::shared_ptr<const PhaseSeries>& series) {
+  const VolumeGeometry& g = series->geometry();
+  const Vec3 centre = g.voxelToWorld(
+      {0.5 * (g.dimensions[0] - 1), 0.5 * (g.dimensions[1] - 1), 0.5 * (g.dimensions[2] - 1)});
+  const double spacing =
+      std::max({g.extent()[0], g.extent()[1], g.extent()[2]}) / (config.size - 1);
+  const ReslicePlane views[3] = {ReslicePlane::axial(centre, spacing, config.size, config.size),
+                                 ReslicePlane::coronal(centre, spacing, config.size, config.size),
+                                 ReslicePlane::sagittal(centre, spacing, config.size, config.size)};
+  Reslicer::Options o;
+  o.threads = config.threads;
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<PhaseTextureSet> textures;
+  GpuReslicer gpu(o);
+  if (path == "gpu") {
+    context = std::make_unique<OffscreenContext>();
+    textures = std::make_unique<PhaseTextureSet>(series);
+  }
+  const Reslicer cpu(o);
+  auto frame = [&](int f) {
+    const double t = std::fmod((f + 0.5) / config.cineFrames, 1.0);
+    for (const ReslicePlane& plane : views)
+      if (path == "gpu")
+        gpu.resliceTime(context->window(), *textures, t, plane);
+      else
+        cpu.reslice(*series, t, plane);
+  };
+  frame(0);  // warm-up: every phase resident, shaders compiled
+  for (int f = 1; f < config.cineFrames; ++f) frame(f);
+  const auto t0 = Clock::now();
+  for (int f = 0; f < config.cineFrames; ++f) frame(f);
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (context) {
+    gpu.release(context->window());
+    textures->release(context->window());
+  }
+  MprCineRecord r;
+  r.path = path;
+  r.phases = int(series->size());
+  r.size = config.size;
+  r.frames = config.cineFrames;
+  r.fps = config.cineFrames / s;
+  r.targetFps = series->size() * config.heartRateBpm / 60.0;
+  return r;
+}
+
+}  // namespace
+
+MprSuiteResult runMprSuite(const MprSuiteConfig& config,
+                           const std::function<void(const MprRecord&)>& onRow,
+                           const std::function<void(const MprCineRecord&)>& onCine,
+                           const std::function<void(const std::string&)>& progress) {
+  if (config.size < 8 || config.repeats < 1 || config.cineFrames < 1 || config.threads < 1 ||
+      !(config.spacingMm > 0) || !(config.slabMm > 0))
+    throw std::invalid_argument(
+        "mpr suite: size >= 8, repeats, frames and threads >= 1, "
+        "spacing and slab > 0");
+  MprSuiteResult result;
+  if (!config.input.empty()) {
+    progress("loading " + config.input);
+    const PhaseSeries head = loadSeries(config.input);
+    runStatic(config, head.phase(0).volume, result.rows, onRow);
+  }
+  if (!config.cineInput.empty()) {
+    progress("loading " + config.cineInput);
+    auto series = std::make_shared<const PhaseSeries>(loadSeries(config.cineInput));
+    for (const char* path : {"cpu", "gpu"}) {
+      if (std::string(path) == "gpu" && !config.gpu) continue;
+      result.cine.push_back(runCine(config, path, series));
+      onCine(result.cine.back());
+    }
+  }
+  return result;
+}
+
+double speedupOverVtk(const std::vector<MprRecord>& rows, const std::string& view,
+                      const std::string& slab, const std::string& path) {
+  double vtk = 0, ours = 0;
+  for (const auto& r : rows)
+    if (r.view == view && r.slab == slab) {
+      if (r.path == "vtk") vtk = r.ms;
+      if (r.path == path) ours = r.ms;
+    }
+  return vtk > 0 && ours > 0 ? vtk / ours : 0.0;
+}
+
+}  // namespace cardio
