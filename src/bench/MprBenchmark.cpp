@@ -50,9 +50,15 @@ class VtkReslice {
 
   void setup(const ReslicePlane& plane, SlabMode mode, const ResliceLattice& lattice) {
     vtkNew<vtkMatrix4x4> axes;
-    const Vec3 columns[4] = {inImageFrame(plane.right(), false), inImageFrame(plane.up(), false),
-                             inImageFrame(plane.normal(), false),
-                             inImageFrame(plane.pixelCentre(0, 0), true)};
+    const Vec3 right = inImageFrame(plane.right(), false), up = inImageFrame(plane.up(), false),
+               normal = inImageFrame(plane.normal(), false);
+    // The optimised path for axis-aligned axes (vtkReslicePermuteExecute) starts a slab N/2
+    // sample spacings below the plane, its general path (N - 1)/2 below: half a sample apart.
+    // Moving the plane half a sample up puts both on the same samples.
+    const bool permuted =
+        reslice_->GetOptimization() && axisAligned(right) && axisAligned(up) && axisAligned(normal);
+    const double shift = permuted && lattice.samples > 1 ? 0.5 * lattice.sampleSpacingMm : 0.0;
+    const Vec3 columns[4] = {right, up, normal, inImageFrame(plane.pixelCentre(0, 0, shift), true)};
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 3; ++r) axes->SetElement(r, c, columns[c][r]);
     reslice_->SetResliceAxes(axes);
@@ -80,6 +86,7 @@ class VtkReslice {
   }
 
  private:
+  static bool axisAligned(const Vec3& v) { return std::count(v.begin(), v.end(), 0.0) == 2; }
   Vec3 inImageFrame(const Vec3& v, bool point) const {
     const Vec3& o = geometry_.origin;
     Vec3 d = point ? Vec3{v[0] - o[0], v[1] - o[1], v[2] - o[2]} : v;
@@ -130,7 +137,7 @@ std::vector<double> interleavedMedians(int repeats,
 void runStatic(const MprSuiteConfig& config, const Volume& volume, std::vector<MprRecord>& rows,
                const std::function<void(const MprRecord&)>& onRow) {
   // vtkImageReslice as configured by default (optimised for axis-aligned axes) and its general
-  // path, the reference image: the optimised path samples axis-aligned slabs differently.
+  // path, whose image is the reference.
   VtkReslice vtk(volume, config.threads, true), general(volume, config.threads, false);
   std::unique_ptr<OffscreenContext> context;
   std::unique_ptr<PhaseTextureSet> textures;

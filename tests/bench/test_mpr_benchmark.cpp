@@ -1,5 +1,5 @@
-// The mpr suite: every row is there, and the CPU and GPU images are vtkImageReslice's (its
-// general path) pixel for pixel, within float rounding, thin and as slabs, axial and oblique.
+// The mpr suite: every row is there, and the CPU and GPU images are vtkImageReslice's pixel for
+// pixel, within float rounding, thin and as slabs, axial and oblique.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -25,9 +25,9 @@ TEST(MprBenchmark, OursEqualVtkImageResliceOnTheSameLattice) {
   EXPECT_EQ(seen.size(), result.rows.size());
   for (const MprRecord& r : result.rows) {
     EXPECT_GT(r.ms, 0.0);
-    if (r.path == "cpu" || r.path == "gpu" || r.path == "vtk-general") {
-      EXPECT_LT(r.maxDiffVsVtk, 0.05) << r.view << " " << r.slab << " " << r.path;
-    }
+    // Every path against vtkImageReslice's general path, the optimised one included (with its
+    // slab put back on the same samples).
+    EXPECT_LT(r.maxDiffVsVtk, 0.05) << r.view << " " << r.slab << " " << r.path;
     // 10 mm at half the 4.2 mm phantom spacing: 5 gaps, 6 samples.
     EXPECT_EQ(r.samples, r.slab == "thin" ? 1 : 6);
   }
