@@ -1,7 +1,9 @@
 #pragma once
 // Multiplanar reformatting on the CPU: a ReslicePlane sampled through a volume (or through a
 // cardiac time of a 4D series), nearest or trilinear in HU, thin or as a thick slab (MIP, MinIP,
-// mean), on several threads (rows split evenly between them).
+// mean), on several threads (rows split evenly between them). Planes whose rows, columns and
+// slab run along voxel axes take a separable kernel (each voxel line interpolated once per row
+// and slab sample); any other plane is sampled trilinearly point by point.
 //
 // Inside and outside: a sample is inside when its voxel index lies within the volume's physical
 // extent, [-0.5, n - 0.5] on every axis (the voxel centres' box grown by half a voxel, as
