@@ -17,8 +17,8 @@ namespace {
 struct Grid {
   const int16_t* voxels;
   int n[3];
-  std::ptrdiff_t step[3];    // index offset to the next voxel along i, j, k (0 on a 1-voxel axis)
-  std::ptrdiff_t stride[3];  // index offset to the next voxel along i, j, k
+  std::ptrdiff_t stride[3];  // index offset between neighbouring voxels along i, j, k
+  std::ptrdiff_t step[3];    // the same, but 0 on a one-voxel axis (its cell repeats the voxel)
   double border[3];          // n - 0.5: the physical extent's far face, in voxels
   double last[3];            // n - 1: the last voxel centre
   int lastCell[3];           // the lowest voxel of the last cell, max(n - 2, 0)
@@ -58,10 +58,10 @@ struct Grid {
     const double c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
     return c0 + f[2] * (c1 - c0);
   }
+  // The voxel nearest p, which is inside: p + 0.5 >= 0, so truncation is floor.
   std::ptrdiff_t nearest(const double* p) const {
     std::ptrdiff_t o = 0;
-    for (int a = 0; a < 3; ++a)
-      o += std::min(std::max(static_cast<int>(std::floor(p[a] + 0.5)), 0), n[a] - 1) * stride[a];
+    for (int a = 0; a < 3; ++a) o += std::min(static_cast<int>(p[a] + 0.5), n[a] - 1) * stride[a];
     return o;
   }
 };
@@ -336,6 +336,7 @@ SliceImage Reslicer::reslice(const Volume& a, const Volume& b, double w,
 SliceImage Reslicer::reslice(const PhaseSeries& series, double fraction,
                              const ReslicePlane& plane) const {
   const PhaseSeries::Bracket br = series.bracket(fraction);
+  if (br.first == br.second) return reslice(series.phase(br.first).volume, plane);  // one phase
   return reslice(series.phase(br.first).volume, series.phase(br.second).volume, br.weight, plane);
 }
 

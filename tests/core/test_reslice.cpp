@@ -323,6 +323,9 @@ void expectTheBlendOfTheTwoPhases(const Volume& a, const Volume& b, const Reslic
   series.add(b, 50);
   const SliceImage atTime = Reslicer().reslice(series, 0.15, plane);  // 30 % of the way to b
   EXPECT_LT(SliceImage::maxAbsDifference(atTime, blended), 1e-3);
+  PhaseSeries one;
+  one.add(a, 0);
+  EXPECT_EQ(SliceImage::maxAbsDifference(Reslicer().reslice(one, 0.4, plane), ra), 0.0);
   EXPECT_THROW(Reslicer().reslice(a, b, 1.5, plane), std::invalid_argument);
 }
 
