@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
+#include "MprBench.h"
 #include "NanOption.h"
 #include "Command.h"
 #include "bench/BenchmarkPlot.h"
@@ -53,7 +54,10 @@ const char* kUsage =
     "where VTK's error floors come from: registration probes drawn by --mappers (centroid\n"
     "against the projected true position, pixels), a uniform slab against its closed form, and\n"
     "on each data set hwrc at each VTK mapper's early termination, vtk-gpu, and vtk-cpu as\n"
-    "displayed and as its own ray image (docs/BENCHMARKS.md, \"VTK's error floors\").\n";
+    "displayed and as its own ray image (docs/BENCHMARKS.md, \"VTK's error floors\").\n"
+    "--suite mpr [--head PATH] [--repeats N] [--frames N] [--phantom OPTIONS]: ms per 512x512\n"
+    "reslice, thin and 10 mm slab, axial and oblique, CPU and GPU against vtkImageReslice\n"
+    "(max |HU| difference), then the 4D cine of three views in frames/s (docs/MPR.md).\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -464,6 +468,7 @@ int runBench(const std::vector<std::string>& argv) {
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
   if (args.value("suite", "") == "floors") return runFloorBench(args, json);
+  if (args.value("suite", "") == "mpr") return runMprBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -497,7 +502,7 @@ int runBench(const std::vector<std::string>& argv) {
       config = RaycastSuiteConfig::full(head);
     } else
       throw UsageError("unknown suite '" + suite +
-                       "' (known: raycast, quick, 4d, interpolation, floors)");
+                       "' (known: raycast, quick, 4d, interpolation, floors, mpr)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
