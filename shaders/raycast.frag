@@ -2,7 +2,8 @@
 // pre-integrated segments, or the maximum / minimum HU for MIP / MinIP. Premultiplied output:
 // the framebuffer blend (ONE, ONE_MINUS_SRC_ALPHA) adds (1 - A) * background.
 // The mapper compiles one variant per BLEND_MODE (0 composite, 1 maximum, 2 minimum: the order
-// of vtkVolumeMapper's enum), SKIP_EMPTY, SHADING and TWO_PHASES (sampling.glsl), defined after the #version line: a branch
+// of vtkVolumeMapper's enum), SKIP_EMPTY, SHADING, TWO_PHASES (sampling.glsl) and MULTIRES
+// (multiresolution.glsl), defined after the #version line: a branch
 // on a uniform is not free everywhere (llvmpipe runs both sides of it, masked).
 #include "common.glsl"
 #include "ray_setup.glsl"
@@ -13,6 +14,7 @@
 #include "compositing.glsl"
 #include "empty_space.glsl"
 #include "shading.glsl"
+#include "multiresolution.glsl"
 
 uniform float stepMm;
 uniform float earlyRayTermination;
@@ -54,12 +56,20 @@ void composite(Ray ray, float j, inout vec4 accumulated) {
       }
     }
 #endif
+    float lengthFactor = 1.0;
+#if MULTIRES
+    int ahead = i - 1 + multiresN;  // the front is point i - 1
+    if (largeStep(pointAt(ray, tFront), pointAt(ray, min(regularPoint(ray, ahead, j), ray.tExit)))) {
+      i = ahead;
+      lengthFactor = multiresLengthFactor;
+    }
+#endif
     float tBack = regularPoint(ray, i, j);
     bool last = tBack >= ray.tExit;
     if (last) tBack = ray.tExit;  // the last point is tExit itself
     vec3 back = pointAt(ray, tBack);
     float huBack = sampleHu(back);
-    vec4 segment = segmentContribution(huFront, huBack, tBack - tFront);
+    vec4 segment = segmentContribution(huFront, huBack, (tBack - tFront) * lengthFactor);
 #if SHADING
     if (segment.a > 0.0) segment.rgb = shade(segment.rgb / segment.a, back, ray) * segment.a;
 #endif

@@ -1,6 +1,7 @@
 // `cardio4d render INPUT --out FILE.png|.exr ...`: one frame of one phase, or of one cardiac
 // time, by any mapper.
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
@@ -19,6 +20,8 @@ const char* kUsage =
     "                [--step S] [--size WxH] [--view azimuth,elevation,zoom[,parallel]]\n"
     "                [--tf PRESET] [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
     "                [--repeats N] [--nan replace|refuse] [--json]\n"
+    "                [--voi x0,y0,z0,x1,y1,z1|FRACTION [--multires-n N]\n"
+    "                 [--multires-adjust exact|lambda|none] [--lambda L]]\n"
     "  --mapper M  hwrc, softrc (default), reference, exact, vtk-gpu, vtk-cpu or 3dtm;\n"
     "              exact ignores --step, --ert and --no-jitter (it has no step)\n"
     "  --phase K   phase K of the series (default 0)\n"
@@ -26,7 +29,27 @@ const char* kUsage =
     "              bracketing it (temporal interpolation); the other mappers render the\n"
     "              nearer phase and say so on stderr\n"
     "  --nan       NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
-    "              with a warning that counts them) or refuse (the file is not loaded)\n";
+    "              with a warning that counts them) or refuse (the file is not loaded)\n"
+    "  --voi B     dynamic multiresolution (hwrc, softrc; paper 3.4): the box B (world mm) or\n"
+    "              a box centred on the volume holding FRACTION of it is sampled at --step,\n"
+    "              the context at N times it (--multires-n, default 3), its opacity adjusted\n"
+    "              (--multires-adjust: exact, the default; lambda, the paper's eq. 9 factor\n"
+    "              --lambda, default 1.9; none, uncorrected as the paper's Fig. 12(a))\n";
+
+// The multiresolution options, resolved against the volume's box; none without --voi.
+std::optional<VoiStepPolicy> multiresOption(const ArgParser& p, const VolumeGeometry& geometry) {
+  if (!p.has("voi")) {
+    for (const char* option : {"multires-n", "multires-adjust", "lambda"})
+      if (p.has(option)) throw UsageError(std::string("--") + option + " needs --voi");
+    return std::nullopt;
+  }
+  const MultiresAdjust adjust = parseMultiresAdjust(p.value("multires-adjust", "exact"));
+  if (p.has("lambda") && adjust != MultiresAdjust::Lambda)
+    throw UsageError("--lambda is the factor of --multires-adjust lambda");
+  const auto [low, high] = VoiStepPolicy::parseVoi(*p.value("voi"), geometry);
+  return VoiStepPolicy(low, high, p.integer("multires-n", 3), adjust,
+                       p.number("lambda", VoiStepPolicy::kPaperLambda));
+}
 
 void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
@@ -47,7 +70,7 @@ void parseSize(const std::string& text, int& width, int& height) {
 int runRender(const std::vector<std::string>& args) {
   const ArgParser p(args,
                     {"out", "phase", "time", "mapper", "step", "size", "view", "tf", "blend",
-                     "repeats", "ert", "nan"},
+                     "repeats", "ert", "nan", "voi", "multires-n", "multires-adjust", "lambda"},
                     {"json", "no-jitter"});
   if (p.helpRequested()) {
     std::cout << kUsage;
@@ -85,6 +108,7 @@ int runRender(const std::vector<std::string>& args) {
   }
 
   const PhaseSeries series = loadSeries(p.positionals()[0], nanOption(p));
+  request.multires = multiresOption(p, series.phase(0).volume.geometry());
   const int phase = p.integer("phase", 0);
   if (phase < 0 || static_cast<std::size_t>(phase) >= series.size())
     throw UsageError("--phase " + std::to_string(phase) + " out of range: " + p.positionals()[0] +

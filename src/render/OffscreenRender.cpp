@@ -67,6 +67,7 @@ RenderResult renderSoftrc(const Volume& volume, const TransferFunction& tf,
   settings.stepVoxels = request.step;
   settings.earlyTermination = request.earlyTermination;
   settings.jitter = request.jitter;
+  settings.multires = request.multires;
   return renderSoftware(volume, tf, request, settings);
 }
 
@@ -168,6 +169,7 @@ void configureHwrc(vtkCardiacRaycastMapper* mapper, const TransferFunction& tf,
   mapper->SetSampleStep(request.step);
   mapper->SetEarlyRayTermination(request.earlyTermination);
   mapper->SetJitter(request.jitter);
+  mapper->SetMultiresolution(request.multires);
 }
 
 RenderResult renderHwrc(const Volume& volume, const TransferFunction& tf,
@@ -220,6 +222,9 @@ void validate(const RenderRequest& r) {
     throw std::invalid_argument("render: bad image size " + std::to_string(r.width) + "x" +
                                 std::to_string(r.height));
   if (r.repeats < 1) throw std::invalid_argument("render: repeats must be at least 1");
+  if (r.multires && r.mapper != "hwrc" && r.mapper != "softrc")
+    throw std::invalid_argument("render: multiresolution is implemented by hwrc and softrc, not " +
+                                r.mapper);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/RgbaImage.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
+#include "core/VoiStepPolicy.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
 
@@ -31,6 +32,8 @@ struct RenderRequest {
   // Cardiac time as a fraction of R-R for renderSeries (instead of its phase): hwrc blends the
   // bracketing phases (SetPhaseSeries + SetCardiacTime), the others draw the nearer phase.
   std::optional<double> cardiacTime;
+  // Dynamic multiresolution (paper 3.4) for hwrc and softrc; the other mappers refuse it.
+  std::optional<VoiStepPolicy> multires;
 };
 
 struct RenderResult {

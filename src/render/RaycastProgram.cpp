@@ -37,6 +37,7 @@ void RaycastProgram::compile(vtkOpenGLRenderWindow* window, const std::string& d
   variant.failure = glVersionProblem(window);
   if (!variant.failure.empty()) return;
   const std::string fragment = withDefines(defines);
+  ++compileCount_;
   // Compile through the cache first: the quad helper would bind attributes of a null program.
   if (!window->GetShaderCache()->ReadyShaderProgram(vertexSource_.c_str(), fragment.c_str(), "")) {
     variant.failure = "HWRC: the raycast shaders did not compile or link on this GL";

@@ -28,6 +28,8 @@ class RaycastProgram {
   vtkShaderProgram* bind(vtkOpenGLRenderWindow* window);
   void draw();
   void release(vtkWindow* window);
+  // Programs compiled so far (one per variant and window): uniforms never add one.
+  int compileCount() const { return compileCount_; }
 
  private:
   struct Variant {
@@ -42,6 +44,7 @@ class RaycastProgram {
   std::map<std::string, Variant> variants_;
   Variant* current_ = nullptr;
   vtkOpenGLRenderWindow* window_ = nullptr;
+  int compileCount_ = 0;
 };
 
 }  // namespace cardio

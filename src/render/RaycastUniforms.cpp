@@ -95,6 +95,16 @@ void RaycastUniforms::setSampling(const RaycastSampling& s) {
   program_->SetUniform4f("lighting", lighting);
 }
 
+void RaycastUniforms::setMultiresolution(const VoiStepPolicy& policy,
+                                         const std::array<double, 16>& indexToWorld) {
+  program_->SetUniform3f("voiLow", policy.low().data());
+  program_->SetUniform3f("voiHigh", policy.high().data());
+  setMatrix("indexToWorld", indexToWorld);
+  program_->SetUniformi("multiresN", policy.n());
+  program_->SetUniformf("multiresLengthFactor",
+                        static_cast<float>(policy.lengthFactor(policy.n())));
+}
+
 void RaycastUniforms::setTextureUnits(int volume, int preIntegrated, int classification, int depth,
                                       int blocks) {
   program_->SetUniformi("volumeHu", volume);

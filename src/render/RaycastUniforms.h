@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/CroppingRegions.h"
+#include "core/VoiStepPolicy.h"
 
 class vtkPlaneCollection;
 class vtkRenderer;
@@ -40,6 +41,9 @@ class RaycastUniforms {
   void setCropping(const std::optional<CroppingRegions>& cropping,
                    const std::array<double, 16>& indexToData);
   void setSampling(const RaycastSampling& sampling);
+  // The MULTIRES variant's VOI (world mm), n and large-segment length factor, and the volume's
+  // index -> world matrix (shaders/multiresolution.glsl).
+  void setMultiresolution(const VoiStepPolicy& policy, const std::array<double, 16>& indexToWorld);
   // Texture units of the samplers.
   void setTextureUnits(int volume, int preIntegrated, int classification, int depth, int blocks);
   // The TWO_PHASES variant's second phase: its texture unit and the weight w of

@@ -20,6 +20,17 @@ float jitterOffset(int px, int py) {
                fract(0.06711056f * static_cast<float>(px) + 0.00583715f * static_cast<float>(py)));
 }
 
+// The multiresolution rule on one piece of a ray: the piece's entry and direction in world mm.
+struct MultiresRay {
+  const VoiStepPolicy* policy;
+  Vec3 entry, direction;
+
+  bool inVoi(double s) const {
+    return policy->contains(
+        {entry[0] + s * direction[0], entry[1] + s * direction[1], entry[2] + s * direction[2]});
+  }
+};
+
 // Everything one ray needs, in the working precision, set up once per image.
 template <typename Real>
 struct RayKernel {
@@ -91,9 +102,9 @@ struct RayKernel {
   }
 
   // Front-to-back compositing of pre-integrated segments (eq. 7-8) behind the C and A that
-  // `acc` holds; returns them there.
+  // `acc` holds; returns them there. With `multires` the step from each point is section 3.4's.
   void composite(const Real* entry, const Real* dir, const Real* invDir, Real length, Real step,
-                 Real jitter, Real threshold, Real acc[4]) const {
+                 Real jitter, Real threshold, const MultiresRay* multires, Real acc[4]) const {
     auto pointAt = [&](long i) { return i == 0 ? Real(0) : (Real(i - 1) + jitter) * step; };
     auto place = [&](Real s, Real* p) {
       for (int a = 0; a < 3; ++a) p[a] = entry[a] + dir[a] * s;
@@ -128,7 +139,16 @@ struct RayKernel {
           haveFront = false;
         }
       }
-      Real sBack = pointAt(i + 1);
+      long iBack = i + 1;
+      Real lengthFactor = 1;
+      if (multires) {
+        const Real sAhead = std::min(pointAt(i + multires->policy->n()), length);
+        const int points =
+            multires->policy->advance(multires->inVoi(sFront), multires->inVoi(sAhead));
+        iBack = i + points;
+        lengthFactor = Real(multires->policy->lengthFactor(points));
+      }
+      Real sBack = pointAt(iBack);
       const bool lastPoint = !(sBack < length);
       if (lastPoint) sBack = length;
       Real back[3];
@@ -150,7 +170,7 @@ struct RayKernel {
           };
           const Real extinction = bilinear(tau, 1, 0);
           if (extinction > 0) {
-            const Real alpha = -std::expm1(-extinction * (sBack - sFront));
+            const Real alpha = -std::expm1(-extinction * (sBack - sFront) * lengthFactor);
             const Real weight = (1 - A) * alpha;
             r += weight * bilinear(colour, 3, 0);
             g += weight * bilinear(colour, 3, 1);
@@ -163,7 +183,7 @@ struct RayKernel {
         haveFront = true;
       }
       if (lastPoint) break;
-      ++i;
+      i = iBack;
       sFront = sBack;
       std::copy(back, back + 3, front);
       emptyFront = emptyBack;
@@ -343,7 +363,17 @@ void SoftwareRaycaster::renderTiles(const RayCamera& camera, const RaycastSettin
       const Real threshold = Real(settings.earlyTermination);
       for (int p = 0; p < count && c[3] < threshold; ++p) {
         const Real length = entryOf(pieces[p], entry);
-        k.composite(entry, dir, invDir, length, Real(stepMm), jitter, threshold, c);
+        std::optional<MultiresRay> multires;
+        if (settings.multires) {
+          const double t = pieces[p].enter;
+          multires = MultiresRay{
+              &*settings.multires,
+              {ray.origin[0] + t * ray.direction[0], ray.origin[1] + t * ray.direction[1],
+               ray.origin[2] + t * ray.direction[2]},
+              ray.direction};
+        }
+        k.composite(entry, dir, invDir, length, Real(stepMm), jitter, threshold,
+                    multires ? &*multires : nullptr, c);
       }
       for (int ch = 0; ch < 3; ++ch) out[ch] = float(c[ch] + (1 - c[3]) * Real(bg[ch]));
       out[3] = float(c[3]);

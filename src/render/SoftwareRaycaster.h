@@ -2,7 +2,8 @@
 // SOFTRC: the CPU raycaster of RENDERING.md (paper 3.2-3.3, eq. 6-8): trilinear samples in index
 // space, pre-integrated (front, back) segments, front-to-back compositing with early ray
 // termination, jittered ray start, min/max-block empty-space skipping, MIP and MinIP, VTK's
-// cropping regions (cut per ray, as HWRC's shaders/cropping.glsl does). It is the
+// cropping regions (cut per ray, as HWRC's shaders/cropping.glsl does), dynamic multiresolution
+// (paper 3.4, as HWRC's shaders/multiresolution.glsl). It is the
 // fallback renderer and, in double precision at 1/16 voxel, the converged reference that every
 // other renderer is measured against.
 #include <optional>
@@ -17,6 +18,7 @@
 #include "core/RgbaImage.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
+#include "core/VoiStepPolicy.h"
 
 namespace cardio {
 
@@ -42,6 +44,9 @@ struct RaycastSettings {
   // coordinates, and the 27 region flags); none: no cropping. Each kept piece of a ray restarts
   // the sample schedule at its entry, like HWRC.
   std::optional<CroppingRegions> cropping;
+  // Dynamic multiresolution (paper 3.4, core/VoiStepPolicy): the VOI in world mm, n and the
+  // context's adjustment; none: every small step. Composite only (MIP / MinIP sample every point).
+  std::optional<VoiStepPolicy> multires;
   int threads = 0;  // 0: std::thread::hardware_concurrency()
 
   // Double precision, 1/16 voxel, no early termination, no jitter, no skipping.

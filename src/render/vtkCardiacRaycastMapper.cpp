@@ -165,6 +165,20 @@ vtkTextureObject* vtkCardiacRaycastMapper::VolumeTextureShown() const {
                              : this->VolumeTexture->texture();
 }
 
+void vtkCardiacRaycastMapper::SetMultiresolution(
+    const std::optional<cardio::VoiStepPolicy>& policy) {
+  this->Multiresolution = policy;
+  this->Modified();
+}
+
+int vtkCardiacRaycastMapper::GetProgramCompileCount() const {
+  return this->Program->compileCount();
+}
+
+bool vtkCardiacRaycastMapper::UsesMultiresolution() {
+  return this->Multiresolution && this->GetBlendMode() == COMPOSITE_BLEND;
+}
+
 int vtkCardiacRaycastMapper::GetTableBuildCount() const { return this->Tables->buildCount(); }
 
 bool vtkCardiacRaycastMapper::IsSupported(vtkRenderWindow* window) {
@@ -173,19 +187,21 @@ bool vtkCardiacRaycastMapper::IsSupported(vtkRenderWindow* window) {
   gl->Initialize();
   gl->MakeCurrent();
   cardio::RaycastProgram program;
-  const bool ok = program.prepare(gl, VariantDefines(COMPOSITE_BLEND, true, false, false)).empty();
+  const bool ok =
+      program.prepare(gl, VariantDefines(COMPOSITE_BLEND, true, false, false, false)).empty();
   program.release(gl);
   return ok;
 }
 
 std::string vtkCardiacRaycastMapper::VariantDefines(int blendMode, bool skipEmpty, bool shading,
-                                                    bool twoPhases) {
+                                                    bool twoPhases, bool multires) {
   const int mode = blendMode == MAXIMUM_INTENSITY_BLEND   ? 1
                    : blendMode == MINIMUM_INTENSITY_BLEND ? 2
                                                           : 0;
   return "#define BLEND_MODE " + std::to_string(mode) + "\n#define SKIP_EMPTY " +
          std::to_string(skipEmpty ? 1 : 0) + "\n#define SHADING " +
-         std::to_string(shading ? 1 : 0) + "\n" + (twoPhases ? "#define TWO_PHASES 1\n" : "");
+         std::to_string(shading ? 1 : 0) + "\n#define MULTIRES " +
+         std::to_string(multires ? 1 : 0) + "\n" + (twoPhases ? "#define TWO_PHASES 1\n" : "");
 }
 
 vtkImageData* vtkCardiacRaycastMapper::ValidatedInput() {
@@ -205,7 +221,8 @@ vtkImageData* vtkCardiacRaycastMapper::ValidatedInput() {
 bool vtkCardiacRaycastMapper::PrepareResources(vtkOpenGLRenderWindow* window, vtkImageData* image) {
   const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;
   const std::string problem = this->Program->prepare(
-      window, VariantDefines(this->GetBlendMode(), skip, this->Shading, this->BlendsTwoPhases()));
+      window, VariantDefines(this->GetBlendMode(), skip, this->Shading, this->BlendsTwoPhases(),
+                             this->UsesMultiresolution()));
   if (!problem.empty()) {
     this->Fail(problem);
     return false;
@@ -284,6 +301,8 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
                         this->Jitter,
                         {property->GetAmbient(), property->GetDiffuse(), property->GetSpecular(),
                          property->GetSpecularPower()}});
+  if (this->UsesMultiresolution())
+    uniforms.setMultiresolution(*this->Multiresolution, geometry.indexToWorld());
   this->Program->draw();
 
   for (vtkTextureObject* t : textures)
@@ -331,6 +350,8 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
                                                      : "auto")
      << "\n"
      << indent << "PerPhaseSkipGrid: " << (this->PerPhaseSkipGrid ? "on" : "off") << "\n"
+     << indent << "Multiresolution: "
+     << (this->Multiresolution ? this->Multiresolution->describe() : std::string("off")) << "\n"
      << indent << "TemporalInterpolation: " << (this->TemporalInterpolation ? "on" : "off") << "\n"
      << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

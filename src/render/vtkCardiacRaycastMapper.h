@@ -22,9 +22,11 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/RaycastDefaults.h"
+#include "core/VoiStepPolicy.h"
 #include "render/vtkCardiacVolumeMapper.h"
 
 class vtkOpenGLRenderWindow;
@@ -66,6 +68,18 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   vtkBooleanMacro(Shading, bool);
   // BlendMode: vtkVolumeMapper's COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND or
   // MINIMUM_INTENSITY_BLEND; other modes are refused with an error at render time.
+
+  // Dynamic multiresolution (paper 3.4, shaders/multiresolution.glsl, core/VoiStepPolicy): the
+  // VOI at the small step, the context at n small steps with the policy's adjustment; none (the
+  // default) samples every small step. Composite blending only. The VOI, n and the adjustment
+  // are uniforms: changing them compiles and uploads nothing (turning it on or off selects the
+  // MULTIRES variant, compiled once).
+  void SetMultiresolution(const std::optional<cardio::VoiStepPolicy>& policy);
+  const std::optional<cardio::VoiStepPolicy>& GetMultiresolution() const {
+    return this->Multiresolution;
+  }
+  // GLSL programs compiled so far (one per variant used).
+  int GetProgramCompileCount() const;
 
   // The fragment shader drawn (default "raycast.frag"); benchmarks use "fetch_only.frag" to
   // measure the bare trilinear sampling rate. Throws std::runtime_error for an unknown name.
@@ -155,8 +169,10 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   void operator=(const vtkCardiacRaycastMapper&) = delete;
 
   // The raycast.frag variant: BLEND_MODE 0/1/2 (composite, MIP, MinIP), SKIP_EMPTY, SHADING and
-  // TWO_PHASES (blend two phase textures).
-  static std::string VariantDefines(int blendMode, bool skipEmpty, bool shading, bool twoPhases);
+  // TWO_PHASES (blend two phase textures) and MULTIRES.
+  static std::string VariantDefines(int blendMode, bool skipEmpty, bool shading, bool twoPhases,
+                                    bool multires);
+  bool UsesMultiresolution();
   bool BlendsTwoPhases() const;
   vtkTextureObject* VolumeTextureShown() const;
   const char* MapperName() const override { return "HWRC"; }
@@ -176,4 +192,5 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   std::size_t PhaseMemoryBudget = 0;
   bool PerPhaseSkipGrid = false;
   int StreamingPrefetch = PREFETCH_AUTO;
+  std::optional<cardio::VoiStepPolicy> Multiresolution;
 };
