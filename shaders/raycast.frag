@@ -34,6 +34,9 @@ int lastPointBefore(Ray ray, float t, float j) {
 void composite(Ray ray, float j, inout vec4 accumulated) {
   float tFront = ray.tEnter;
   float huFront = sampleHu(pointAt(ray, tFront));
+#if MULTIRES
+  vec2 voi = voiSpan(ray);
+#endif
 #if SKIP_EMPTY
   float tNextBlock = -1.0;  // the front is in a visible block until here
 #endif
@@ -59,7 +62,7 @@ void composite(Ray ray, float j, inout vec4 accumulated) {
     float lengthFactor = 1.0;
 #if MULTIRES
     int ahead = i - 1 + multiresN;  // the front is point i - 1
-    if (largeStep(pointAt(ray, tFront), pointAt(ray, min(regularPoint(ray, ahead, j), ray.tExit)))) {
+    if (!inVoi(voi, tFront) && !inVoi(voi, min(regularPoint(ray, ahead, j), ray.tExit))) {
       i = ahead;
       lengthFactor = multiresLengthFactor;
     }

@@ -16,6 +16,7 @@
 #include "bench/BenchmarkPlot.h"
 #include "bench/CineBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
+#include "bench/MultiresBenchmark.h"
 #include "bench/RaycastBenchmark.h"
 
 namespace cardio {
@@ -40,7 +41,12 @@ const char* kUsage =
     "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n"
     "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
-    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n";
+    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
+    "--suite multires [--phantom OPTIONS] [--size WxH] [--repeats N] [--mappers hwrc|softrc]\n"
+    "[--plot F]: dynamic multiresolution (paper 3.4) with the VOI at 10, 30, 60 % of the volume\n"
+    "and n = 2, 3, 4, each adjustment (none, lambda 1.9, exact) against the uniform small-step\n"
+    "image rendered beside it: speed-up, RMSE in the VOI region and in the context; --plot\n"
+    "writes the Fig. 12-style picture (VOI 30 %, n = 3).\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -356,6 +362,53 @@ int runInterpolationBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+int runMultiresBench(const ArgParser& args, bool json) {
+  MultiresSuiteConfig config;
+  if (auto phantom = args.value("phantom"))
+    config.input = "phantom:" + *phantom + (phantom->empty() ? "" : ",") + "phases=1";
+  if (auto size = args.value("size")) {
+    if (std::sscanf(size->c_str(), "%dx%d", &config.width, &config.height) != 2 ||
+        config.width < 8 || config.height < 8 || config.width > 8192 || config.height > 8192)
+      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
+  }
+  config.repeats = args.integer("repeats", config.repeats);
+  config.mapper = args.value("mappers", config.mapper);
+  config.picture = args.value("plot", "");
+  if (!json)
+    std::printf("%5s %2s %-7s %8s %8s %7s %7s %8s %8s %8s %8s\n", "voi", "n", "adjust", "fps",
+                "uniform", "speedup", "bound", "rmse_voi", "rmse_ctx", "voi_ref", "uni_ref");
+  runMultiresSuite(
+      config,
+      [&](const MultiresRecord& r) {
+        if (json)
+          std::cout << nlohmann::json{{"suite", "multires"},
+                                      {"mapper", config.mapper},
+                                      {"voi_fraction", r.voiFraction},
+                                      {"n", r.n},
+                                      {"adjust", r.adjust},
+                                      {"lambda", r.lambda},
+                                      {"fps", r.fps()},
+                                      {"uniform_fps", 1000.0 / r.uniformMs},
+                                      {"speedup", r.speedup()},
+                                      {"sample_bound", r.sampleBound},
+                                      {"rmse_voi", r.rmseVoi},
+                                      {"rmse_context", r.rmseContext},
+                                      {"rmse_voi_reference", r.rmseVoiReference},
+                                      {"uniform_rmse_voi_reference", r.uniformRmseVoiReference},
+                                      {"voi_pixels", r.voiPixels},
+                                      {"context_pixels", r.contextPixels}}
+                           .dump()
+                    << std::endl;
+        else
+          std::printf("%5.2f %2d %-7s %8.2f %8.2f %7.2f %7.2f %8.3f %8.3f %8.3f %8.3f\n",
+                      r.voiFraction, r.n, r.adjust.c_str(), r.fps(), 1000.0 / r.uniformMs,
+                      r.speedup(), r.sampleBound, r.rmseVoi, r.rmseContext, r.rmseVoiReference,
+                      r.uniformRmseVoiReference);
+      },
+      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
@@ -368,6 +421,7 @@ int runBench(const std::vector<std::string>& argv) {
   const bool json = args.has("json");
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
+  if (args.value("suite", "") == "multires") return runMultiresBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -399,7 +453,7 @@ int runBench(const std::vector<std::string>& argv) {
       }
       config = RaycastSuiteConfig::full(head);
     } else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
+      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation, multires)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

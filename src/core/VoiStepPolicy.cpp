@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -96,9 +97,10 @@ std::pair<Vec3, Vec3> VoiStepPolicy::parseVoi(const std::string& text,
   return {low, high};
 }
 
-bool VoiStepPolicy::contains(const Vec3& p) const {
-  return p[0] >= low_[0] && p[0] <= high_[0] && p[1] >= low_[1] && p[1] <= high_[1] &&
-         p[2] >= low_[2] && p[2] <= high_[2];
+RayInterval VoiStepPolicy::span(const Vec3& origin, const Vec3& direction) const {
+  const RayInterval r = intersectBox(origin, direction, low_, high_);
+  if (r.empty()) return {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  return r;
 }
 
 std::string VoiStepPolicy::describe() const {

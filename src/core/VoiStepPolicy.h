@@ -17,6 +17,7 @@
 #include <string>
 #include <utility>
 
+#include "core/RayCamera.h"
 #include "core/VolumeGeometry.h"
 
 namespace cardio {
@@ -51,8 +52,11 @@ class VoiStepPolicy {
   MultiresAdjust adjust() const { return adjust_; }
   double lambda() const { return lambda_; }
 
-  // p ∈ V_x ∩ V_y ∩ V_z (the box closed).
-  bool contains(const Vec3& world) const;
+  // Where the ray origin + t·direction (world) is in V_x ∩ V_y ∩ V_z: p(t) is in the VOI exactly
+  // when t ∈ [enter, exit] (the box is convex), so a ray is tested once, not every point. An
+  // empty interval (enter > exit) when the ray misses the box or only touches it.
+  RayInterval span(const Vec3& origin, const Vec3& direction) const;
+  static bool inside(const RayInterval& span, double t) { return t >= span.enter && t <= span.exit; }
   // How many schedule points the step from a point advances: 1 (the small step) when the point
   // or the point n ahead is in the VOI, else n.
   int advance(bool pointInVoi, bool pointAheadInVoi) const {

@@ -20,15 +20,12 @@ float jitterOffset(int px, int py) {
                fract(0.06711056f * static_cast<float>(px) + 0.00583715f * static_cast<float>(py)));
 }
 
-// The multiresolution rule on one piece of a ray: the piece's entry and direction in world mm.
+// The multiresolution rule on one piece of a ray: where it is in the VOI, in mm from its entry.
 struct MultiresRay {
   const VoiStepPolicy* policy;
-  Vec3 entry, direction;
+  RayInterval span;
 
-  bool inVoi(double s) const {
-    return policy->contains(
-        {entry[0] + s * direction[0], entry[1] + s * direction[1], entry[2] + s * direction[2]});
-  }
+  bool inVoi(double s) const { return VoiStepPolicy::inside(span, s); }
 };
 
 // Everything one ray needs, in the working precision, set up once per image.
@@ -365,12 +362,9 @@ void SoftwareRaycaster::renderTiles(const RayCamera& camera, const RaycastSettin
         const Real length = entryOf(pieces[p], entry);
         std::optional<MultiresRay> multires;
         if (settings.multires) {
-          const double t = pieces[p].enter;
-          multires = MultiresRay{
-              &*settings.multires,
-              {ray.origin[0] + t * ray.direction[0], ray.origin[1] + t * ray.direction[1],
-               ray.origin[2] + t * ray.direction[2]},
-              ray.direction};
+          const RayInterval voi = settings.multires->span(ray.origin, ray.direction);
+          multires = MultiresRay{&*settings.multires,
+                                 {voi.enter - pieces[p].enter, voi.exit - pieces[p].enter}};
         }
         k.composite(entry, dir, invDir, length, Real(stepMm), jitter, threshold,
                     multires ? &*multires : nullptr, c);
