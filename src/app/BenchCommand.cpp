@@ -453,7 +453,8 @@ int runBench(const std::vector<std::string>& argv) {
       }
       config = RaycastSuiteConfig::full(head);
     } else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation, multires)");
+      throw UsageError("unknown suite '" + suite +
+                       "' (known: raycast, quick, 4d, interpolation, multires)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -167,8 +167,8 @@ std::vector<MultiresRecord> runMultiresSuite(
       const auto voiPart = footprintPart(uniform.image, voi, true);
       const auto context = footprintPart(uniform.image, voi, false);
       const double uniformVoiRef = ImageError::masked(reference, uniform.image, voiPart).rmse;
-      const bool picture = !config.picture.empty() && fraction == config.pictureFraction &&
-                           n == config.pictureN;
+      const bool picture =
+          !config.picture.empty() && fraction == config.pictureFraction && n == config.pictureN;
       std::vector<std::optional<VoiStepPolicy>> settings{std::nullopt};
       for (MultiresAdjust adjust : adjusts)
         settings.push_back(VoiStepPolicy(low, high, n, adjust, config.lambda));

@@ -38,9 +38,9 @@ struct MultiresSuiteConfig {
 struct MultiresRecord {
   double voiFraction = 0;
   int n = 0;
-  std::string adjust;  // none, lambda, exact
-  double lambda = 0;   // the λ of the lambda rows, else 0
-  double ms = 0, uniformMs = 0;  // median frame times, this image and its uniform neighbour
+  std::string adjust;                   // none, lambda, exact
+  double lambda = 0;                    // the λ of the lambda rows, else 0
+  double ms = 0, uniformMs = 0;         // median frame times, this image and its uniform neighbour
   double rmseVoi = 0, rmseContext = 0;  // against the uniform image, 0..255
   // In the VOI region against the converged reference: this image's and the uniform image's.
   double rmseVoiReference = 0, uniformRmseVoiReference = 0;

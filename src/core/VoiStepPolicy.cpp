@@ -99,7 +99,8 @@ std::pair<Vec3, Vec3> VoiStepPolicy::parseVoi(const std::string& text,
 
 RayInterval VoiStepPolicy::span(const Vec3& origin, const Vec3& direction) const {
   const RayInterval r = intersectBox(origin, direction, low_, high_);
-  if (r.empty()) return {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  if (r.empty())
+    return {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   return r;
 }
 

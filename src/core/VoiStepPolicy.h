@@ -56,7 +56,9 @@ class VoiStepPolicy {
   // when t ∈ [enter, exit] (the box is convex), so a ray is tested once, not every point. An
   // empty interval (enter > exit) when the ray misses the box or only touches it.
   RayInterval span(const Vec3& origin, const Vec3& direction) const;
-  static bool inside(const RayInterval& span, double t) { return t >= span.enter && t <= span.exit; }
+  static bool inside(const RayInterval& span, double t) {
+    return t >= span.enter && t <= span.exit;
+  }
   // How many schedule points the step from a point advances: 1 (the small step) when the point
   // or the point n ahead is in the VOI, else n.
   int advance(bool pointInVoi, bool pointAheadInVoi) const {

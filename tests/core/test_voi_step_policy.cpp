@@ -60,8 +60,8 @@ TEST(VoiStepPolicy, ScheduleWithNTwoAndNoJitterStaysOnTheSmallStepGrid) {
   const auto s = schedule(slab(2, MultiresAdjust::None), {0, 0, 0}, {1, 0, 0}, 10.0, 0.5, 0.0);
   std::vector<double> t;
   for (const Sample& x : s) t.push_back(x.t);
-  const std::vector<double> expected{0,   0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5,
-                                     7.5, 8.0, 8.5, 9.0, 9.5, 10.0};
+  const std::vector<double> expected{0,   0.5, 1.5, 2.5, 3.5, 4.5, 5.5,
+                                     6.5, 7.5, 8.0, 8.5, 9.0, 9.5, 10.0};
   EXPECT_EQ(t, expected);
   for (std::size_t k = 1; k < s.size(); ++k)
     EXPECT_DOUBLE_EQ(s[k].lengthFactor, k <= 8 ? 0.5 : 1.0) << "point " << k;
