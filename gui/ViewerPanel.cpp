@@ -3,8 +3,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/TransferFunction.h"
+#include "core/VoiStepPolicy.h"
 #include "render/CardiacScene.h"
 
 namespace cardio {
@@ -37,6 +39,35 @@ void ViewerPanel::drawRenderer(CardiacScene& scene) {
   // Paper 3.7: HWRC keeps the phases on the GPU and binds them per frame.
   if (scene.mapper() == SceneMapper::Hwrc)
     ImGui::TextDisabled("hwrc: %s", scene.phaseResidency().c_str());
+}
+
+void ViewerPanel::drawMultiresolution(CardiacScene& scene) {
+  if (!ImGui::CollapsingHeader("multiresolution (VOI)")) return;
+  bool changed = ImGui::Checkbox("on##multires", &multires_);
+  changed |= ImGui::SliderFloat("VOI fraction", &voiFraction_, 0.02f, 1.0f, "%.2f");
+  changed |= ImGui::SliderFloat3("VOI centre", voiCentre_, -0.5f, 0.5f, "%.2f");
+  changed |= ImGui::SliderInt("n (large step)", &multiresN_, 2, 6);
+  const char* adjusts[] = {"exact", "lambda", "none"};
+  changed |= ImGui::Combo("adjustment", &adjust_, adjusts, 3);
+  // The paper's λ: from 1.0 in steps of 0.1.
+  if (adjust_ == 1) changed |= ImGui::SliderFloat("lambda", &lambda_, 1.0f, 4.0f, "%.1f");
+  lambda_ = std::round(lambda_ * 10.0f) / 10.0f;
+  if (scene.mapper() == SceneMapper::VtkGpu && multires_)
+    ImGui::TextDisabled("vtk-gpu has no multiresolution");
+  if (!changed) return;
+  if (!multires_) {
+    scene.setMultiresolution(std::nullopt);
+    return;
+  }
+  auto [low, high] = VoiStepPolicy::centredBox(scene.geometry(), voiFraction_);
+  const auto [fullLow, fullHigh] = VoiStepPolicy::centredBox(scene.geometry(), 1.0);
+  for (int a = 0; a < 3; ++a) {
+    const double shift = voiCentre_[a] * (fullHigh[a] - fullLow[a]);
+    low[a] += shift;
+    high[a] += shift;
+  }
+  scene.setMultiresolution(
+      VoiStepPolicy(low, high, multiresN_, parseMultiresAdjust(adjusts[adjust_]), lambda_));
 }
 
 void ViewerPanel::drawPhaseControls(CineClock& clock, CardiacScene& scene,
@@ -94,6 +125,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
     ImGui::EndCombo();
   }
   drawRenderer(scene);
+  drawMultiresolution(scene);
   bool crop = scene.cropToHeart();
   if (ImGui::Checkbox("crop to heart", &crop)) scene.setCropToHeart(crop);
   ImGui::SameLine();

@@ -2,7 +2,8 @@
 // The workstation's Dear ImGui panel: phase (k / N, R-R %), cardiac time, smoothed frame rate,
 // an editable heart rate that sets the cine rate, play/pause, step, a phase slider, the
 // temporal-interpolation switch, the transfer-function preset and the renderer (hwrc, vtk-gpu
-// or softrc) with HWRC's phase residency.
+// or softrc) with HWRC's phase residency, and dynamic multiresolution (paper 3.4): the VOI box
+// (size as a fraction of the volume, centre), n and the context adjustment.
 #include <string>
 #include <vector>
 
@@ -27,8 +28,17 @@ class ViewerPanel {
   // The phase slider (pauses on the chosen phase) and the temporal-interpolation checkbox.
   void drawPhaseControls(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
 
+  // The multiresolution controls; applies every change to the scene at once (uniforms).
+  void drawMultiresolution(CardiacScene& scene);
+
   std::vector<std::string> presetNames_;
   int preset_ = 0;
+  bool multires_ = false;
+  float voiFraction_ = 0.3f;
+  float voiCentre_[3] = {0.0f, 0.0f, 0.0f};  // offset from the volume's centre, per extent
+  int multiresN_ = 3;
+  int adjust_ = 0;  // exact, lambda, none
+  float lambda_ = 1.9f;
 };
 
 }  // namespace cardio

@@ -321,6 +321,12 @@ void CardiacScene::setJitter(bool jitter) {
   vtkGpu_->SetUseJittering(jitter);
 }
 
+void CardiacScene::setMultiresolution(const std::optional<VoiStepPolicy>& policy) {
+  multires_ = policy;
+  hwrc_->SetMultiresolution(policy);
+  softKey_.clear();  // SOFTRC raycasts the next frame again
+}
+
 void CardiacScene::forgetSoftrc() {
   for (auto& raycaster : softRaycasters_) raycaster.reset();
   for (auto& volume : softVolumes_) volume.reset();
@@ -383,6 +389,7 @@ void CardiacScene::updateSoftrc() {
 
   RaycastSettings settings;
   settings.jitter = jitter_;
+  settings.multires = multires_;
   const RgbaImage image = softrcOf(shown_).render(rayCamera(camera, width, height), settings);
   ++softrcRenders_;
   // Over black, SOFTRC's colour is the premultiplied one: divided by alpha, GL's src-alpha

@@ -9,10 +9,12 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/PhaseSeries.h"
+#include "core/VoiStepPolicy.h"
 #include "core/TransferFunction.h"
 
 class vtkActor2D;
@@ -99,6 +101,12 @@ class CardiacScene {
   // HWRC and vtk-gpu shade; SOFTRC has no shading.
   void setShading(bool shading);
   bool shading() const { return shading_; }
+  // Dynamic multiresolution (paper 3.4) in HWRC and SOFTRC (vtk-gpu has none); none: off. HWRC
+  // takes it as uniforms, so moving the VOI while the heart beats costs nothing.
+  void setMultiresolution(const std::optional<VoiStepPolicy>& policy);
+  const std::optional<VoiStepPolicy>& multiresolution() const { return multires_; }
+  // The series' geometry (the VOI presets are boxes of it).
+  const VolumeGeometry& geometry() const { return series_->geometry(); }
   // Jittered ray starts (RENDERING.md, on by default) in all three renderers.
   void setJitter(bool jitter);
   bool jitter() const { return jitter_; }
@@ -137,6 +145,7 @@ class CardiacScene {
   bool cropToHeart_ = false;
   bool shading_ = false;
   bool jitter_ = true;
+  std::optional<VoiStepPolicy> multires_;
   SceneMapper mapper_ = SceneMapper::Hwrc;
   std::string hwrcProblem_;
   TransferFunction transferFunction_;

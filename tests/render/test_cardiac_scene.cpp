@@ -433,5 +433,27 @@ TEST(CardiacScene, OtherMappersShowTheNearerPhaseOfACardiacTime) {
   EXPECT_THROW(scene.showCardiacTime(std::nan("")), std::invalid_argument);
 }
 
+TEST(CardiacScene, MultiresolutionReachesHwrcAndSoftrcWhileTheHeartBeats) {
+  CardiacScene scene(ballSeries());
+  const auto [low, high] = VoiStepPolicy::centredBox(scene.geometry(), 0.1);
+  const VoiStepPolicy policy(low, high, 3, MultiresAdjust::None);
+  scene.setMultiresolution(policy);
+  auto* hwrc = vtkCardiacRaycastMapper::SafeDownCast(scene.volume()->GetMapper());
+  ASSERT_NE(hwrc, nullptr);
+  ASSERT_TRUE(hwrc->GetMultiresolution());
+  EXPECT_EQ(hwrc->GetMultiresolution()->n(), 3);
+  const auto before = renderRgb(scene, 48);
+  scene.showCardiacTime(0.3);  // beating: the VOI stays
+  EXPECT_TRUE(hwrc->GetMultiresolution());
+  scene.setMapper(SceneMapper::Softrc);
+  renderRgb(scene, 48);
+  const int raycasts = scene.softrcRenderCount();
+  scene.setMultiresolution(std::nullopt);  // SOFTRC draws again, without it
+  renderRgb(scene, 48);
+  EXPECT_EQ(scene.softrcRenderCount(), raycasts + 1);
+  EXPECT_FALSE(hwrc->GetMultiresolution());
+  EXPECT_FALSE(before.empty());
+}
+
 }  // namespace
 }  // namespace cardio
