@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -55,24 +56,31 @@ std::vector<std::uint8_t> footprintPart(const RgbaImage& uniform,
   return mask;
 }
 
-// none, lambda, exact and the uniform image left to right, the VOI region's outline in yellow.
+// none, lambda, exact and the uniform image left to right, the VOI region's outline in yellow;
+// below the first three their absolute difference to the uniform image, times 4.
 void writePicture(const std::vector<RgbaImage>& panels, const std::vector<std::uint8_t>& voi,
                   const std::string& path) {
   const int w = panels[0].width(), h = panels[0].height();
-  RgbaImage out(static_cast<int>(panels.size()) * w, h);
+  const RgbaImage& uniform = panels.back();
+  RgbaImage out(static_cast<int>(panels.size()) * w, 2 * h);
+  out.fill(0, 0, 0, 1);
   auto inside = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < h && voi[static_cast<std::size_t>(y) * w + x];
   };
+  const float yellow[3] = {1.0f, 1.0f, 0.0f};
   for (std::size_t col = 0; col < panels.size(); ++col)
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const float* p = panels[col].pixel(x, y);
-        float* q = out.pixel(static_cast<int>(col) * w + x, y);
+        float* upper = out.pixel(static_cast<int>(col) * w + x, h + y);
         const bool edge = inside(x, y) && (!inside(x - 1, y) || !inside(x + 1, y) ||
                                            !inside(x, y - 1) || !inside(x, y + 1));
-        const float yellow[4] = {1.0f, 1.0f, 0.0f, 1.0f};
-        std::copy(edge ? yellow : p, (edge ? yellow : p) + 3, q);
-        q[3] = 1.0f;
+        std::copy(edge ? yellow : p, (edge ? yellow : p) + 3, upper);
+        if (col + 1 == panels.size()) continue;
+        float* lower = out.pixel(static_cast<int>(col) * w + x, y);
+        for (int ch = 0; ch < 3; ++ch)
+          lower[ch] =
+              edge ? yellow[ch] : std::min(1.0f, 4.0f * std::abs(p[ch] - uniform.pixel(x, y)[ch]));
       }
   writeImage(out, path);
 }

@@ -29,7 +29,8 @@ struct MultiresSuiteConfig {
   int repeats = 3;  // timed renders per image; the median counts
   ViewSpec view;
   // PNG of the Fig. 12-style picture (none, lambda, exact, uniform side by side at
-  // pictureFraction and pictureN, the VOI's outline in yellow); "" for none.
+  // pictureFraction and pictureN, the VOI's outline in yellow, below them each one's difference
+  // to the uniform image times 4); "" for none.
   std::string picture;
   double pictureFraction = 0.3;
   int pictureN = 3;

@@ -39,7 +39,7 @@ TEST(MultiresBenchmark, RowsPerAdjustmentWithOrderedErrorsAndThePicture) {
   }
   const RgbaImage picture = readImage(c.picture);
   EXPECT_EQ(picture.width(), 4 * 64);
-  EXPECT_EQ(picture.height(), 64);
+  EXPECT_EQ(picture.height(), 2 * 64);
 }
 
 TEST(MultiresBenchmark, RefusesOtherMappersAndEmptySweeps) {
