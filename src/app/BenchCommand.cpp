@@ -376,7 +376,7 @@ int runMultiresBench(const ArgParser& args, bool json) {
   config.picture = args.value("plot", "");
   if (!json)
     std::printf("%5s %2s %-7s %8s %8s %7s %7s %8s %8s %8s %8s\n", "voi", "n", "adjust", "fps",
-                "uniform", "speedup", "bound", "rmse_voi", "rmse_ctx", "voi_ref", "uni_ref");
+                "uniform", "speedup", "samples", "rmse_voi", "rmse_ctx", "voi_ref", "uni_ref");
   runMultiresSuite(
       config,
       [&](const MultiresRecord& r) {
@@ -390,7 +390,7 @@ int runMultiresBench(const ArgParser& args, bool json) {
                                       {"fps", r.fps()},
                                       {"uniform_fps", 1000.0 / r.uniformMs},
                                       {"speedup", r.speedup()},
-                                      {"sample_bound", r.sampleBound},
+                                      {"sample_estimate", r.sampleEstimate},
                                       {"rmse_voi", r.rmseVoi},
                                       {"rmse_context", r.rmseContext},
                                       {"rmse_voi_reference", r.rmseVoiReference},
@@ -402,7 +402,7 @@ int runMultiresBench(const ArgParser& args, bool json) {
         else
           std::printf("%5.2f %2d %-7s %8.2f %8.2f %7.2f %7.2f %8.3f %8.3f %8.3f %8.3f\n",
                       r.voiFraction, r.n, r.adjust.c_str(), r.fps(), 1000.0 / r.uniformMs,
-                      r.speedup(), r.sampleBound, r.rmseVoi, r.rmseContext, r.rmseVoiReference,
+                      r.speedup(), r.sampleEstimate, r.rmseVoi, r.rmseContext, r.rmseVoiReference,
                       r.uniformRmseVoiReference);
       },
       [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -213,7 +213,7 @@ std::vector<MultiresRecord> runMultiresSuite(
         record.uniformRmseVoiReference = uniformVoiRef;
         record.voiPixels = inVoi.pixels;
         record.contextPixels = inContext.pixels;
-        record.sampleBound = 1.0 / (fraction + (1.0 - fraction) / n);
+        record.sampleEstimate = 1.0 / (fraction + (1.0 - fraction) / n);
         onRecord(record);
         records.push_back(record);
         if (picture) panels.push_back(image);

@@ -47,8 +47,9 @@ struct MultiresRecord {
   double rmseVoiReference = 0, uniformRmseVoiReference = 0;
   std::size_t voiPixels = 0, contextPixels = 0;
   // The speed-up if time were proportional to the samples taken along rays crossing the whole
-  // volume: 1 / (f + (1 − f) / n).
-  double sampleBound = 0;
+  // volume: 1 / (f + (1 − f) / n). Not a bound: rays ending early in front of the VOI shift the
+  // samples towards the context; n is the bound.
+  double sampleEstimate = 0;
 
   double fps() const { return ms > 0 ? 1000.0 / ms : 0.0; }
   double speedup() const { return ms > 0 ? uniformMs / ms : 0.0; }

@@ -34,7 +34,7 @@ TEST(MultiresBenchmark, RowsPerAdjustmentWithOrderedErrorsAndThePicture) {
     EXPECT_GT(r.speedup(), 0.0);
     EXPECT_GT(r.voiPixels, 100u);
     EXPECT_GT(r.contextPixels, 100u);
-    EXPECT_NEAR(r.sampleBound, 1.0 / (0.3 + 0.7 / 3.0), 1e-12);
+    EXPECT_NEAR(r.sampleEstimate, 1.0 / (0.3 + 0.7 / 3.0), 1e-12);
     EXPECT_GT(r.uniformRmseVoiReference, 0.0);
   }
   const RgbaImage picture = readImage(c.picture);
