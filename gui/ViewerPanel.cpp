@@ -51,7 +51,8 @@ void ViewerPanel::drawMultiresolution(CardiacScene& scene) {
   changed |= ImGui::Combo("adjustment", &adjust_, adjusts, 3);
   // The paper's λ: from 1.0 in steps of 0.1.
   if (adjust_ == 1) changed |= ImGui::SliderFloat("lambda", &lambda_, 1.0f, 4.0f, "%.1f");
-  lambda_ = std::round(lambda_ * 10.0f) / 10.0f;
+  const float increment = static_cast<float>(VoiStepPolicy::kLambdaIncrement);
+  lambda_ = std::round(lambda_ / increment) * increment;
   if (scene.mapper() == SceneMapper::VtkGpu && multires_)
     ImGui::TextDisabled("vtk-gpu has no multiresolution");
   if (!changed) return;
