@@ -19,6 +19,7 @@
 #include "bench/ErrorFloorBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
 #include "bench/MatchedError.h"
+#include "bench/MultiresBenchmark.h"
 #include "bench/RaycastBenchmark.h"
 
 namespace cardio {
@@ -57,7 +58,12 @@ const char* kUsage =
     "displayed and as its own ray image (docs/BENCHMARKS.md, \"VTK's error floors\").\n"
     "--suite mpr [--head PATH] [--repeats N] [--frames N] [--phantom OPTIONS]: ms per 512x512\n"
     "reslice, thin and 10 mm slab, axial and oblique, CPU and GPU against vtkImageReslice\n"
-    "(max |HU| difference), then the 4D cine of three views in frames/s (docs/MPR.md).\n";
+    "(max |HU| difference), then the 4D cine of three views in frames/s (docs/MPR.md).\n"
+    "--suite multires [--phantom OPTIONS] [--size WxH] [--repeats N] [--mappers hwrc|softrc]\n"
+    "[--plot F]: dynamic multiresolution (paper 3.4) with the VOI at 10, 30, 60 % of the volume\n"
+    "and n = 2, 3, 4, each adjustment (none, lambda 1.9, exact) against the uniform small-step\n"
+    "image rendered beside it: speed-up, RMSE in the VOI region and in the context; --plot\n"
+    "writes the Fig. 12-style picture (VOI 30 %, n = 3).\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -454,6 +460,53 @@ int runFloorBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+int runMultiresBench(const ArgParser& args, bool json) {
+  MultiresSuiteConfig config;
+  if (auto phantom = args.value("phantom"))
+    config.input = "phantom:" + *phantom + (phantom->empty() ? "" : ",") + "phases=1";
+  if (auto size = args.value("size")) {
+    if (std::sscanf(size->c_str(), "%dx%d", &config.width, &config.height) != 2 ||
+        config.width < 8 || config.height < 8 || config.width > 8192 || config.height > 8192)
+      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
+  }
+  config.repeats = args.integer("repeats", config.repeats);
+  config.mapper = args.value("mappers", config.mapper);
+  config.picture = args.value("plot", "");
+  if (!json)
+    std::printf("%5s %2s %-7s %8s %8s %7s %7s %8s %8s %8s %8s\n", "voi", "n", "adjust", "fps",
+                "uniform", "speedup", "samples", "rmse_voi", "rmse_ctx", "voi_ref", "uni_ref");
+  runMultiresSuite(
+      config,
+      [&](const MultiresRecord& r) {
+        if (json)
+          std::cout << nlohmann::json{{"suite", "multires"},
+                                      {"mapper", config.mapper},
+                                      {"voi_fraction", r.voiFraction},
+                                      {"n", r.n},
+                                      {"adjust", r.adjust},
+                                      {"lambda", r.lambda},
+                                      {"fps", r.fps()},
+                                      {"uniform_fps", 1000.0 / r.uniformMs},
+                                      {"speedup", r.speedup()},
+                                      {"sample_estimate", r.sampleEstimate},
+                                      {"rmse_voi", r.rmseVoi},
+                                      {"rmse_context", r.rmseContext},
+                                      {"rmse_voi_reference", r.rmseVoiReference},
+                                      {"uniform_rmse_voi_reference", r.uniformRmseVoiReference},
+                                      {"voi_pixels", r.voiPixels},
+                                      {"context_pixels", r.contextPixels}}
+                           .dump()
+                    << std::endl;
+        else
+          std::printf("%5.2f %2d %-7s %8.2f %8.2f %7.2f %7.2f %8.3f %8.3f %8.3f %8.3f\n",
+                      r.voiFraction, r.n, r.adjust.c_str(), r.fps(), 1000.0 / r.uniformMs,
+                      r.speedup(), r.sampleEstimate, r.rmseVoi, r.rmseContext, r.rmseVoiReference,
+                      r.uniformRmseVoiReference);
+      },
+      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(
       argv,
@@ -469,6 +522,7 @@ int runBench(const std::vector<std::string>& argv) {
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
   if (args.value("suite", "") == "floors") return runFloorBench(args, json);
   if (args.value("suite", "") == "mpr") return runMprBench(args, json);
+  if (args.value("suite", "") == "multires") return runMultiresBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -502,7 +556,7 @@ int runBench(const std::vector<std::string>& argv) {
       config = RaycastSuiteConfig::full(head);
     } else
       throw UsageError("unknown suite '" + suite +
-                       "' (known: raycast, quick, 4d, interpolation, floors, mpr)");
+                       "' (known: raycast, quick, 4d, interpolation, floors, mpr, multires)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -325,6 +325,12 @@ void CardiacScene::setSampleStep(double voxels) { hwrc_->SetSampleStep(voxels); 
 
 double CardiacScene::sampleStep() const { return hwrc_->GetSampleStep(); }
 
+void CardiacScene::setMultiresolution(const std::optional<VoiStepPolicy>& policy) {
+  multires_ = policy;
+  hwrc_->SetMultiresolution(policy);
+  softKey_.clear();  // SOFTRC raycasts the next frame again
+}
+
 void CardiacScene::forgetSoftrc() {
   for (auto& raycaster : softRaycasters_) raycaster.reset();
   for (auto& volume : softVolumes_) volume.reset();
@@ -387,6 +393,7 @@ void CardiacScene::updateSoftrc() {
 
   RaycastSettings settings;
   settings.jitter = jitter_;
+  settings.multires = multires_;
   const RgbaImage image = softrcOf(shown_).render(rayCamera(camera, width, height), settings);
   ++softrcRenders_;
   // Over black, SOFTRC's colour is the premultiplied one: divided by alpha, GL's src-alpha
