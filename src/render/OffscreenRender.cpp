@@ -46,18 +46,31 @@ double medianMilliseconds(int repeats, Render render) {
   return ms[ms.size() / 2];
 }
 
+// One raycaster (one skip grid) for every camera of the request.
+template <typename Raycaster, typename Settings>
+RenderResult renderRays(const Raycaster& raycaster, const Settings& settings, const Volume& volume,
+                        const RenderRequest& request) {
+  std::vector<RayCamera> rays;
+  for (const auto& camera : requestCameras(volume.geometry(), request))
+    rays.push_back(rayCamera(camera, request.width, request.height));
+  std::vector<RgbaImage> images(rays.size());
+  RenderResult result;
+  result.milliseconds = medianMilliseconds(request.repeats, [&] {
+    for (std::size_t e = 0; e < rays.size(); ++e) images[e] = raycaster.render(rays[e], settings);
+  });
+  result.image = std::move(images[0]);
+  if (images.size() > 1) result.rightEye = std::move(images[1]);
+  return result;
+}
+
 RenderResult renderSoftware(const Volume& volume, const TransferFunction& tf,
                             const RenderRequest& request, RaycastSettings settings,
                             const PreIntegrationRange& table = {}) {
   const SoftwareRaycaster raycaster(volume, tf, table);
-  const auto camera = makeCamera(volume.geometry(), request.view);
-  const RayCamera rays = rayCamera(camera, request.width, request.height);
   settings.blend = request.blend;
   settings.background = request.background;
-  RenderResult result;
+  RenderResult result = renderRays(raycaster, settings, volume, request);
   result.step = settings.stepVoxels;
-  result.milliseconds =
-      medianMilliseconds(request.repeats, [&] { result.image = raycaster.render(rays, settings); });
   return result;
 }
 
@@ -81,17 +94,13 @@ RenderResult renderReference(const Volume& volume, const TransferFunction& tf,
 RenderResult renderExact(const Volume& volume, const TransferFunction& tf,
                          const RenderRequest& request) {
   const ExactRaycaster raycaster(volume, tf);
-  const auto camera = makeCamera(volume.geometry(), request.view);
-  const RayCamera rays = rayCamera(camera, request.width, request.height);
   ExactSettings settings;
   settings.blend = request.blend == BlendMode::Mip     ? ExactBlend::Mip
                    : request.blend == BlendMode::MinIp ? ExactBlend::MinIp
                                                        : ExactBlend::Composite;
   settings.background = request.background;
-  RenderResult result;
+  RenderResult result = renderRays(raycaster, settings, volume, request);
   result.step = 0.0;  // continuous: no sampling step
-  result.milliseconds =
-      medianMilliseconds(request.repeats, [&] { result.image = raycaster.render(rays, settings); });
   return result;
 }
 
@@ -132,7 +141,8 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
   renderer->AddVolume(actor);
   renderer->SetBackground(request.background[0], request.background[1], request.background[2]);
   renderer->SetBackgroundAlpha(0.0);
-  renderer->SetActiveCamera(makeCamera(volume.geometry(), request.view));
+  const auto cameras = requestCameras(volume.geometry(), request);
+  renderer->SetActiveCamera(cameras[0]);
   vtkNew<vtkRenderStepsPass> steps;
   vtkNew<vtkFramebufferPass> target;
   target->SetDelegatePass(steps);
@@ -146,19 +156,33 @@ RenderResult renderWithVtk(const Volume& volume, const TransferFunction& tf,
   window->SetMultiSamples(0);
   window->SetSize(request.width, request.height);
   window->AddRenderer(renderer);
-  auto render = [&] {
+  auto renderEye = [&](std::size_t e) {
+    renderer->SetActiveCamera(cameras[e]);
     window->Render();
     window->WaitForCompletion();
   };
-  render();
+  auto download = [&] {
+    return floatTarget ? downloadColor(window, target, request.width, request.height)
+                       : readWindow(window, request.width, request.height);
+  };
+  renderEye(0);
   if (ours)
     if (!ours->GetLastError().empty())
       throw std::runtime_error("hwrc cannot render on this GL: " + ours->GetLastError());
   RenderResult result;
   result.step = request.step;
-  result.milliseconds = medianMilliseconds(request.repeats, render);
-  result.image = floatTarget ? downloadColor(window, target, request.width, request.height)
-                             : readWindow(window, request.width, request.height);
+  result.milliseconds = medianMilliseconds(request.repeats, [&] {
+    for (std::size_t e = 0; e < cameras.size(); ++e) renderEye(e);
+  });
+  // The images, after the timing as for a mono frame (the last eye drawn is still in the target).
+  if (cameras.size() > 1) {
+    result.rightEye = download();
+    renderEye(0);
+  }
+  result.image = download();
+  if (ours) result.volumeUploads = ours->GetVolumeUploadCount();
+  if (const auto* slicer = vtkTextureSlicerMapper::SafeDownCast(mapper))
+    result.volumeUploads = slicer->GetVolumeUploadCount();
   return result;
 }
 
@@ -244,6 +268,17 @@ const std::map<std::string, MapperFunction>& mapperTable() {
        }},
   };
   return table;
+}
+
+std::vector<vtkSmartPointer<vtkCamera>> requestCameras(const VolumeGeometry& geometry,
+                                                       const RenderRequest& request) {
+  auto mono = makeCamera(geometry, request.view);
+  if (!request.stereo) return {mono};
+  const double zeta =
+      request.stereoZeta > 0 ? request.stereoZeta : double(request.height) / request.width;
+  const StereoRig rig = StereoCamera::rig(mono, zeta, *request.stereo);
+  return {StereoCamera::eyeCamera(mono, rig, StereoEye::Left),
+          StereoCamera::eyeCamera(mono, rig, StereoEye::Right)};
 }
 
 std::vector<std::string> mapperNames() {

@@ -15,6 +15,7 @@
 #include "core/Volume.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
+#include "render/StereoCamera.h"
 
 namespace cardio {
 
@@ -31,13 +32,26 @@ struct RenderRequest {
   // Cardiac time as a fraction of R-R for renderSeries (instead of its phase): hwrc blends the
   // bracketing phases (SetPhaseSeries + SetCardiacTime), the others draw the nearer phase.
   std::optional<double> cardiacTime;
+  // Both eyes of this rig (render/StereoCamera) instead of the mono camera, one after the other
+  // with one mapper, so its textures and skip grid serve both: the result's image is the left
+  // eye, rightEye the right one, milliseconds the median of a whole pair. Each eye is
+  // width x height; the frustum is that of a display of aspect stereoZeta (h / w; 0: the eye's
+  // own), so sbs-half renders half-width eyes for the full display.
+  std::optional<StereoSettings> stereo;
+  double stereoZeta = 0.0;
 };
 
 struct RenderResult {
   RgbaImage image;
   double milliseconds = 0.0;  // median wall time of one render (set-up and uploads excluded)
   double step = 0.0;          // the step actually used, voxels
+  RgbaImage rightEye;         // the right eye when the request asked for stereo
+  int volumeUploads = -1;     // hwrc, 3dtm: the mapper's 3D texture uploads in all (else -1)
 };
+
+// The cameras a request renders through: the mono camera, or the left and right eye.
+std::vector<vtkSmartPointer<vtkCamera>> requestCameras(const VolumeGeometry& geometry,
+                                                       const RenderRequest& request);
 
 using MapperFunction =
     std::function<RenderResult(const Volume&, const TransferFunction&, const RenderRequest&)>;

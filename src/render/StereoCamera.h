@@ -1,0 +1,34 @@
+#pragma once
+// The stereo rig (core/StereoRig) applied to a vtkCamera, so every mapper renders each eye
+// through the same camera path as a mono frame: the eye camera is the mono camera moved sideways
+// by the eye offset along its right vector (parallel view axes: position and focal point move
+// together, no toe-in) with the eye's asymmetric frustum as an explicit projection matrix
+// (vtkCamera::SetExplicitProjectionTransformMatrix). Its view matrix is StereoRig::view and its
+// projection StereoRig::projection, so RayCamera's unprojection (RENDERING.md) sees exactly the
+// rig's frustum; the explicit matrix ignores the window's aspect, which is how sbs-half renders
+// each eye at half the width for the full display's frustum.
+#include <vtkSmartPointer.h>
+
+#include "core/StereoRig.h"
+
+class vtkCamera;
+
+namespace cardio {
+
+struct StereoSettings {
+  StereoPreset preset = StereoPreset::Paper;
+  PhysicalStereo physical;  // eye separation and focal distance (physical preset)
+};
+
+class StereoCamera {
+ public:
+  // The rig of mono camera `mono` on a display of aspect `zeta` = h / w. Throws
+  // std::invalid_argument for a parallel-projection camera (stereo needs a perspective) and what
+  // StereoRig throws.
+  static StereoRig rig(vtkCamera* mono, double zeta, const StereoSettings& settings);
+  // Makes `eyeCamera` the `eye` of `rig` built from `mono` (copied first; `mono` is unchanged).
+  static void apply(vtkCamera* mono, const StereoRig& rig, StereoEye eye, vtkCamera* eyeCamera);
+  static vtkSmartPointer<vtkCamera> eyeCamera(vtkCamera* mono, const StereoRig& rig, StereoEye eye);
+};
+
+}  // namespace cardio
