@@ -1,6 +1,10 @@
 // `cardio4d render INPUT --out FILE.png|.exr ...`: one frame of one phase, or of one cardiac
 // time, by any mapper.
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
@@ -8,6 +12,7 @@
 #include "Command.h"
 #include "io/ImageFile.h"
 #include "io/SeriesLoader.h"
+#include "core/StereoComposer.h"
 #include "render/OffscreenRender.h"
 
 namespace cardio {
@@ -19,6 +24,8 @@ const char* kUsage =
     "                [--step S] [--size WxH] [--view azimuth,elevation,zoom[,parallel]]\n"
     "                [--tf PRESET] [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
     "                [--repeats N] [--nan replace|refuse] [--json]\n"
+    "                [--stereo OUTPUT [--stereo-preset paper|physical] [--eye-separation MM]\n"
+    "                 [--focal MM]]\n"
     "  --mapper M  hwrc, softrc (default), reference, exact, vtk-gpu, vtk-cpu or 3dtm;\n"
     "              exact ignores --step, --ert and --no-jitter (it has no step)\n"
     "  --phase K   phase K of the series (default 0)\n"
@@ -26,7 +33,71 @@ const char* kUsage =
     "              bracketing it (temporal interpolation); the other mappers render the\n"
     "              nearer phase and say so on stderr\n"
     "  --nan       NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
-    "              with a warning that counts them) or refuse (the file is not loaded)\n";
+    "              with a warning that counts them) or refuse (the file is not loaded)\n"
+    "  --stereo    both eyes of the stereo rig (docs/STEREO.md) with one mapper: left, right,\n"
+    "              anaglyph (red-cyan, Dubois), sbs (two WxH eyes side by side, 2W wide),\n"
+    "              sbs-half (two W/2 x H eyes in W), interlaced (rows, top row left), or pair\n"
+    "              (FILE-left.EXT and FILE-right.EXT)\n"
+    "  --stereo-preset  physical (default: eyes --eye-separation apart, default 65 mm, zero\n"
+    "              parallax at --focal mm, default the volume centre) or paper (section 3.5's\n"
+    "              frusta from the clipping range; the two mm options do not apply)\n";
+
+// FILE.EXT -> FILE-suffix.EXT
+std::string suffixed(const std::string& path, const std::string& suffix) {
+  const auto dot = path.rfind('.');
+  const auto slash = path.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return path + "-" + suffix;
+  return path.substr(0, dot) + "-" + suffix + path.substr(dot);
+}
+
+struct StereoChoice {
+  std::string output;  // a StereoComposer name or "pair"
+  StereoSettings settings;
+};
+
+std::optional<StereoChoice> parseStereo(const ArgParser& p) {
+  for (const char* option : {"stereo-preset", "eye-separation", "focal"})
+    if (p.has(option) && !p.has("stereo"))
+      throw UsageError(std::string("--") + option + " needs --stereo OUTPUT");
+  if (!p.has("stereo")) return std::nullopt;
+  StereoChoice choice;
+  choice.output = *p.value("stereo");
+  if (choice.output != "pair") {
+    try {
+      StereoComposer::parse(choice.output);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--stereo: ") + e.what() + " or pair");
+    }
+  }
+  try {
+    choice.settings.preset = parseStereoPreset(p.value("stereo-preset", "physical"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--stereo-preset: ") + e.what());
+  }
+  if (choice.settings.preset == StereoPreset::Paper && (p.has("eye-separation") || p.has("focal")))
+    throw UsageError("--eye-separation and --focal belong to --stereo-preset physical");
+  choice.settings.physical.eyeSeparationMm = p.number("eye-separation", 65.0);
+  choice.settings.physical.focalMm = p.number("focal", 0.0);
+  if (!(choice.settings.physical.eyeSeparationMm > 0))
+    throw UsageError("--eye-separation expects a positive number of mm");
+  if (p.has("focal") && !(choice.settings.physical.focalMm > 0))
+    throw UsageError("--focal expects a positive number of mm");
+  return choice;
+}
+
+// The stereo output of `result` (both eyes) written to `out`; returns the files written.
+std::vector<std::string> writeStereo(const RenderResult& result, const std::string& output,
+                                     const std::string& out) {
+  if (output == "pair") {
+    writeImage(result.image, suffixed(out, "left"));
+    writeImage(result.rightEye, suffixed(out, "right"));
+    return {suffixed(out, "left"), suffixed(out, "right")};
+  }
+  writeImage(StereoComposer::compose(StereoComposer::parse(output), result.image, result.rightEye),
+             out);
+  return {out};
+}
 
 void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
@@ -47,7 +118,7 @@ void parseSize(const std::string& text, int& width, int& height) {
 int runRender(const std::vector<std::string>& args) {
   const ArgParser p(args,
                     {"out", "phase", "time", "mapper", "step", "size", "view", "tf", "blend",
-                     "repeats", "ert", "nan"},
+                     "repeats", "ert", "nan", "stereo", "stereo-preset", "eye-separation", "focal"},
                     {"json", "no-jitter"});
   if (p.helpRequested()) {
     std::cout << kUsage;
@@ -74,6 +145,20 @@ int runRender(const std::vector<std::string>& args) {
     throw UsageError("--ert expects an opacity in (0, 1]");
   request.jitter = !p.has("no-jitter");
   const TransferFunction tf = TransferFunction::preset(p.value("tf", "cardiac"));
+  const std::optional<StereoChoice> stereo = parseStereo(p);
+  if (stereo) {
+    if (request.view.parallel)
+      throw UsageError("--stereo needs a perspective view: drop ',parallel' from --view");
+    request.stereo = stereo->settings;
+    request.stereoZeta = double(request.height) / request.width;
+    if (stereo->output == "sbs-half") {
+      try {
+        request.width = StereoComposer::eyeWidth(StereoOutput::SideBySideHalf, request.width);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--size: ") + e.what());
+      }
+    }
+  }
 
   if (p.has("phase") && p.has("time"))
     throw UsageError(std::string("give --phase or --time, not both\n") + kUsage);
@@ -95,7 +180,9 @@ int runRender(const std::vector<std::string>& args) {
               << *request.cardiacTime << " renders the nearer phase "
               << nearerPhase(series, *request.cardiacTime) << "\n";
   const RenderResult result = renderSeries(series, phase, tf, request);
-  writeImage(result.image, *out);
+  const std::vector<std::string> written =
+      stereo ? writeStereo(result, stereo->output, *out) : std::vector<std::string>{*out};
+  if (!stereo) writeImage(result.image, *out);
   if (p.has("json")) {
     nlohmann::json j = {
         {"mapper", request.mapper},
@@ -105,11 +192,14 @@ int runRender(const std::vector<std::string>& args) {
         {"phase", request.cardiacTime ? nlohmann::json(nullptr) : nlohmann::json(phase)},
         {"time",
          request.cardiacTime ? nlohmann::json(*request.cardiacTime) : nlohmann::json(nullptr)},
-        {"output", *out}};
+        {"output", written.size() == 1 ? nlohmann::json(written[0]) : nlohmann::json(written)},
+        {"stereo", stereo ? nlohmann::json(stereo->output) : nlohmann::json(nullptr)}};
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << request.mapper << ": " << request.width << "x" << request.height << " in "
-              << result.milliseconds << " ms -> " << *out << "\n";
+    std::cout << request.mapper << ": " << request.width << "x" << request.height
+              << (stereo ? " per eye, both eyes" : "") << " in " << result.milliseconds << " ms ->";
+    for (const std::string& file : written) std::cout << " " << file;
+    std::cout << "\n";
   }
   return 0;
 }
