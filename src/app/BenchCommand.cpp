@@ -17,6 +17,7 @@
 #include "bench/CineBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
 #include "bench/RaycastBenchmark.h"
+#include "bench/StereoBenchmark.h"
 
 namespace cardio {
 namespace {
@@ -40,7 +41,11 @@ const char* kUsage =
     "visibility (paper Fig. 13); --plot writes static and dynamic fps bars per data set.\n"
     "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
-    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n";
+    "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
+    "--suite stereo [--size WxH] [--repeats N]: hwrc on the phantom, mono against both eyes of\n"
+    "the physical stereo rig for each output (pair, anaglyph, sbs, sbs-half, interlaced) in\n"
+    "interleaved rounds: fps, stereo/mono fps ratio, each eye's RMSE against the reference\n"
+    "through the same eye camera, 3D texture uploads.\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -356,6 +361,42 @@ int runInterpolationBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+int runStereoBench(const ArgParser& args, bool json) {
+  StereoSuiteConfig c;
+  if (auto size = args.value("size"))
+    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
+      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
+  c.repeats = args.integer("repeats", c.repeats);
+  const auto records =
+      runStereoSuite(c, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  std::cerr << "bench: multiresolution + stereo is not measured: the VOI multiresolution is not "
+               "in this build\n";
+  if (!json)
+    std::printf("%-11s %9s %9s %8s %7s %9s %10s %7s\n", "output", "ms render", "ms compose", "fps",
+                "ratio", "rmse left", "rmse right", "uploads");
+  for (const StereoRecord& r : records) {
+    if (json)
+      std::cout
+          << nlohmann::json{{"suite", "stereo"},
+                            {"mapper", c.mapper},
+                            {"output", r.output},
+                            {"size", std::to_string(c.width) + "x" + std::to_string(c.height)},
+                            {"ms_render", r.msRender},
+                            {"ms_compose", r.msCompose},
+                            {"fps", r.fps()},
+                            {"ratio", r.ratio},
+                            {"rmse_left", r.rmseLeft},
+                            {"rmse_right", r.rmseRight},
+                            {"uploads", r.uploads}}
+                 .dump()
+          << std::endl;
+    else
+      std::printf("%-11s %9.2f %10.2f %8.2f %7.3f %9.3f %10.3f %7d\n", r.output.c_str(), r.msRender,
+                  r.msCompose, r.fps(), r.ratio, r.rmseLeft, r.rmseRight, r.uploads);
+  }
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
   const ArgParser args(argv,
                        {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
@@ -368,6 +409,7 @@ int runBench(const std::vector<std::string>& argv) {
   const bool json = args.has("json");
   if (args.value("suite", "") == "4d") return runCineBench(args, json);
   if (args.value("suite", "") == "interpolation") return runInterpolationBench(args, json);
+  if (args.value("suite", "") == "stereo") return runStereoBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -399,7 +441,8 @@ int runBench(const std::vector<std::string>& argv) {
       }
       config = RaycastSuiteConfig::full(head);
     } else
-      throw UsageError("unknown suite '" + suite + "' (known: raycast, quick, 4d, interpolation)");
+      throw UsageError("unknown suite '" + suite +
+                       "' (known: raycast, quick, 4d, interpolation, stereo)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -36,7 +36,8 @@ const char* kUsage =
     "              with a warning that counts them) or refuse (the file is not loaded)\n"
     "  --stereo    both eyes of the stereo rig (docs/STEREO.md) with one mapper: left, right,\n"
     "              anaglyph (red-cyan, Dubois), sbs (two WxH eyes side by side, 2W wide),\n"
-    "              sbs-half (two W/2 x H eyes in W), interlaced (rows, top row left), or pair\n"
+    "              sbs-half (each eye squeezed to W/2, W wide), interlaced (rows, top row\n"
+    "              left), or pair\n"
     "              (FILE-left.EXT and FILE-right.EXT)\n"
     "  --stereo-preset  physical (default: eyes --eye-separation apart, default 65 mm, zero\n"
     "              parallax at --focal mm, default the volume centre) or paper (section 3.5's\n"
@@ -150,10 +151,9 @@ int runRender(const std::vector<std::string>& args) {
     if (request.view.parallel)
       throw UsageError("--stereo needs a perspective view: drop ',parallel' from --view");
     request.stereo = stereo->settings;
-    request.stereoZeta = double(request.height) / request.width;
-    if (stereo->output == "sbs-half") {
+    if (stereo->output != "pair") {
       try {
-        request.width = StereoComposer::eyeWidth(StereoOutput::SideBySideHalf, request.width);
+        StereoComposer::checkWidth(StereoComposer::parse(stereo->output), request.width);
       } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--size: ") + e.what());
       }

@@ -54,12 +54,10 @@ std::vector<std::string> StereoComposer::names() {
   return out;
 }
 
-int StereoComposer::eyeWidth(StereoOutput output, int width) {
-  if (output != StereoOutput::SideBySideHalf) return width;
-  if (width % 2 != 0)
+void StereoComposer::checkWidth(StereoOutput output, int width) {
+  if (output == StereoOutput::SideBySideHalf && width % 2 != 0)
     throw std::invalid_argument("stereo sbs-half needs an even width, got " +
                                 std::to_string(width));
-  return width / 2;
 }
 
 RgbaImage StereoComposer::compose(StereoOutput output, const RgbaImage& left,
@@ -74,6 +72,8 @@ RgbaImage StereoComposer::compose(StereoOutput output, const RgbaImage& left,
       return anaglyph(left, right);
     case StereoOutput::Interlaced:
       return interlaced(left, right);
+    case StereoOutput::SideBySideHalf:
+      return sideBySideHalf(left, right);
     default:
       return sideBySide(left, right);
   }
@@ -104,6 +104,21 @@ RgbaImage StereoComposer::sideBySide(const RgbaImage& left, const RgbaImage& rig
     std::copy(left.pixel(0, y), left.pixel(0, y) + 4 * w, out.pixel(0, y));
     std::copy(right.pixel(0, y), right.pixel(0, y) + 4 * w, out.pixel(w, y));
   }
+  return out;
+}
+
+RgbaImage StereoComposer::sideBySideHalf(const RgbaImage& left, const RgbaImage& right) {
+  requireSameSize(left, right);
+  checkWidth(StereoOutput::SideBySideHalf, left.width());
+  const int half = left.width() / 2;
+  RgbaImage out(left.width(), left.height());
+  for (int y = 0; y < left.height(); ++y)
+    for (int x = 0; x < half; ++x)
+      for (int c = 0; c < 4; ++c) {
+        out.pixel(x, y)[c] = 0.5f * (left.pixel(2 * x, y)[c] + left.pixel(2 * x + 1, y)[c]);
+        out.pixel(half + x, y)[c] =
+            0.5f * (right.pixel(2 * x, y)[c] + right.pixel(2 * x + 1, y)[c]);
+      }
   return out;
 }
 

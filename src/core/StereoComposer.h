@@ -4,8 +4,9 @@
 // - anaglyph: red-cyan glasses, a quick look anywhere. Least-squares colour (E. Dubois, "A
 //   projection method to generate anaglyph stereo images", ICASSP 2001, and his red-cyan
 //   matrices), applied to linear RGB as the method requires, clamped to [0, 1];
-// - sbs / sbs-half: side by side, left eye on the left (3D monitors, HMD mirrors); sbs-half
-//   takes eyes rendered at half the width (anamorphic, the monitor stretches them back);
+// - sbs / sbs-half: side by side, left eye on the left (3D monitors, HMD mirrors); sbs is twice
+//   as wide as an eye, sbs-half squeezes each eye to half its width (pairs of columns averaged;
+//   the monitor stretches them back), so it is as wide as one eye;
 // - interlaced: row-interlaced for passive polarised monitors, the top row (and every second
 //   row below it) from the left eye, the others from the right;
 // - left / right: one eye alone.
@@ -26,15 +27,15 @@ class StereoComposer {
   static std::string name(StereoOutput output);
   static std::vector<std::string> names();
 
-  // The size each eye is rendered at for an output of `width` x `height` (sbs: each eye is the
-  // full size, the output twice as wide; sbs-half: half the width each). Throws
-  // std::invalid_argument for an odd width with sbs-half.
-  static int eyeWidth(StereoOutput output, int width);
+  // Throws std::invalid_argument when eyes `width` wide cannot make `output` (sbs-half needs an
+  // even width).
+  static void checkWidth(StereoOutput output, int width);
 
   // Throws std::invalid_argument when the eyes differ in size.
   static RgbaImage compose(StereoOutput output, const RgbaImage& left, const RgbaImage& right);
   static RgbaImage anaglyph(const RgbaImage& left, const RgbaImage& right);
   static RgbaImage sideBySide(const RgbaImage& left, const RgbaImage& right);
+  static RgbaImage sideBySideHalf(const RgbaImage& left, const RgbaImage& right);
   static RgbaImage interlaced(const RgbaImage& left, const RgbaImage& right);
 };
 

@@ -274,9 +274,8 @@ std::vector<vtkSmartPointer<vtkCamera>> requestCameras(const VolumeGeometry& geo
                                                        const RenderRequest& request) {
   auto mono = makeCamera(geometry, request.view);
   if (!request.stereo) return {mono};
-  const double zeta =
-      request.stereoZeta > 0 ? request.stereoZeta : double(request.height) / request.width;
-  const StereoRig rig = StereoCamera::rig(mono, zeta, *request.stereo);
+  const StereoRig rig =
+      StereoCamera::rig(mono, double(request.height) / request.width, *request.stereo);
   return {StereoCamera::eyeCamera(mono, rig, StereoEye::Left),
           StereoCamera::eyeCamera(mono, rig, StereoEye::Right)};
 }

@@ -35,10 +35,8 @@ struct RenderRequest {
   // Both eyes of this rig (render/StereoCamera) instead of the mono camera, one after the other
   // with one mapper, so its textures and skip grid serve both: the result's image is the left
   // eye, rightEye the right one, milliseconds the median of a whole pair. Each eye is
-  // width x height; the frustum is that of a display of aspect stereoZeta (h / w; 0: the eye's
-  // own), so sbs-half renders half-width eyes for the full display.
+  // width x height, for a display of that aspect.
   std::optional<StereoSettings> stereo;
-  double stereoZeta = 0.0;
 };
 
 struct RenderResult {

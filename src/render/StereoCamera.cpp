@@ -51,9 +51,8 @@ void StereoCamera::apply(vtkCamera* mono, const StereoRig& rig, StereoEye eye,
   projection->DeepCopy(p.data());
   eyeCamera->SetExplicitProjectionTransformMatrix(projection);
   eyeCamera->UseExplicitProjectionTransformMatrixOn();
-  // The same frustum in vtkCamera's own terms (view angle, window centre, aspect), which VTK 9.1's
-  // vtkFramebufferPass path (HWRC's and 3DTM's float target) uses: the camera it hands the mappers
-  // carries no explicit matrix.
+  // The same frustum in vtkCamera's own terms (view angle, window centre, aspect) for VTK 9.1's
+  // vtkDepthImageProcessingPass, whose camera copy carries no explicit matrix (StereoCamera.h).
   const Frustum f = rig.frustum(eye);
   const double halfWidth = 0.5 * (f.right - f.left), centre = 0.5 * (f.right + f.left);
   eyeCamera->SetClippingRange(f.nearDistance, f.farDistance);

@@ -5,8 +5,10 @@
 // together, no toe-in) with the eye's asymmetric frustum as an explicit projection matrix
 // (vtkCamera::SetExplicitProjectionTransformMatrix). Its view matrix is StereoRig::view and its
 // projection StereoRig::projection, so RayCamera's unprojection (RENDERING.md) sees exactly the
-// rig's frustum; the explicit matrix ignores the window's aspect, which is how sbs-half renders
-// each eye at half the width for the full display's frustum.
+// rig's frustum. The same frustum is also set in vtkCamera's own terms (view angle, window
+// centre), because VTK 9.1's vtkDepthImageProcessingPass (under the vtkFramebufferPass of HWRC's
+// and 3DTM's float target) draws with a DeepCopy of the camera that drops the explicit matrix
+// and the explicit aspect: so an eye image must have the aspect the rig was made for.
 #include <vtkSmartPointer.h>
 
 #include "core/StereoRig.h"

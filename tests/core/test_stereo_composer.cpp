@@ -57,9 +57,20 @@ TEST(StereoComposer, SideBySidePutsTheLeftEyeOnTheLeft) {
   EXPECT_EQ(out.pixel(1, 0)[0], 0.25f);
   EXPECT_EQ(out.pixel(5, 1)[1], 0.75f);
   EXPECT_EQ(out.pixel(4, 0)[0], 0.0f);
-  EXPECT_EQ(StereoComposer::eyeWidth(StereoOutput::SideBySideHalf, 400), 200);
-  EXPECT_EQ(StereoComposer::eyeWidth(StereoOutput::SideBySide, 400), 400);
-  EXPECT_THROW(StereoComposer::eyeWidth(StereoOutput::SideBySideHalf, 401), std::invalid_argument);
+}
+
+TEST(StereoComposer, SideBySideHalfSqueezesEachEyeToHalfItsWidth) {
+  RgbaImage left = flat(4, 1, 0, 0, 0), right = flat(4, 1, 1, 1, 1);
+  left.pixel(2, 0)[0] = 0.5f;  // averaged with column 3 into output column 1
+  const RgbaImage out = StereoComposer::compose(StereoOutput::SideBySideHalf, left, right);
+  ASSERT_EQ(out.width(), 4);
+  EXPECT_EQ(out.pixel(0, 0)[0], 0.0f);
+  EXPECT_EQ(out.pixel(1, 0)[0], 0.25f);
+  EXPECT_EQ(out.pixel(2, 0)[0], 1.0f);
+  EXPECT_EQ(out.pixel(3, 0)[0], 1.0f);
+  EXPECT_THROW(StereoComposer::sideBySideHalf(flat(3, 1, 0, 0, 0), flat(3, 1, 0, 0, 0)),
+               std::invalid_argument);
+  EXPECT_NO_THROW(StereoComposer::checkWidth(StereoOutput::SideBySide, 3));
 }
 
 TEST(StereoComposer, RefusesMismatchedEyesAndUnknownNames) {
