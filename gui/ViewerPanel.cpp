@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/TransferFunction.h"
+#include "StereoDisplay.h"
 #include "render/CardiacScene.h"
 
 namespace cardio {
@@ -55,8 +56,35 @@ void ViewerPanel::drawPhaseControls(CineClock& clock, CardiacScene& scene,
     ImGui::TextDisabled("%s draws the nearer phase", sceneMapperName(scene.mapper()).c_str());
 }
 
-void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSecond,
-                       CineClock::Clock::time_point now) {
+void ViewerPanel::drawStereo(StereoDisplay& stereo) {
+  if (ImGui::BeginCombo("stereo", stereoModeName(stereo.mode()).c_str())) {
+    for (StereoMode m : stereoModes()) {
+      const bool usable = m != StereoMode::QuadBuffer || stereo.quadBufferAvailable();
+      const ImGuiSelectableFlags flags = usable ? 0 : ImGuiSelectableFlags_Disabled;
+      if (ImGui::Selectable(stereoModeName(m).c_str(), m == stereo.mode(), flags))
+        stereo.setMode(m);
+    }
+    ImGui::EndCombo();
+  }
+  if (!stereo.quadBufferAvailable()) ImGui::TextDisabled("quad: this display has no stereo visual");
+  if (stereo.mode() == StereoMode::Off) return;
+  StereoSettings& s = stereo.settings();
+  bool paper = s.preset == StereoPreset::Paper;
+  if (ImGui::Checkbox("paper preset (3.5)", &paper))
+    s.preset = paper ? StereoPreset::Paper : StereoPreset::Physical;
+  if (!paper) {
+    float separation = static_cast<float>(s.physical.eyeSeparationMm);
+    if (ImGui::SliderFloat("eye separation", &separation, 1.0f, 150.0f, "%.0f mm"))
+      s.physical.eyeSeparationMm = separation;
+    float focal = static_cast<float>(s.physical.focalMm);
+    if (ImGui::SliderFloat("focal", &focal, 0.0f, 2000.0f, focal > 0 ? "%.0f mm" : "focal point"))
+      s.physical.focalMm = focal;
+  }
+  ImGui::TextDisabled("zero parallax at %.0f mm", stereo.zeroParallaxDistance());
+}
+
+void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, StereoDisplay& stereo,
+                       double framesPerSecond, CineClock::Clock::time_point now) {
   ImGui::SetNextWindowPos(ImVec2(12, 12), ImGuiCond_FirstUseEver);
   ImGui::Begin("cardio4d", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
 
@@ -94,6 +122,7 @@ void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, double framesPerSe
     ImGui::EndCombo();
   }
   drawRenderer(scene);
+  drawStereo(stereo);
   bool crop = scene.cropToHeart();
   if (ImGui::Checkbox("crop to heart", &crop)) scene.setCropToHeart(crop);
   ImGui::SameLine();

@@ -2,7 +2,7 @@
 // The workstation's Dear ImGui panel: phase (k / N, R-R %), cardiac time, smoothed frame rate,
 // an editable heart rate that sets the cine rate, play/pause, step, a phase slider, the
 // temporal-interpolation switch, the transfer-function preset and the renderer (hwrc, vtk-gpu
-// or softrc) with HWRC's phase residency.
+// or softrc) with HWRC's phase residency, and the stereo output.
 #include <string>
 #include <vector>
 
@@ -11,6 +11,7 @@
 namespace cardio {
 
 class CardiacScene;
+class StereoDisplay;
 
 class ViewerPanel {
  public:
@@ -18,7 +19,7 @@ class ViewerPanel {
 
   // Draws the panel inside the current ImGui frame and applies what the user changed to the
   // clock and the scene.
-  void draw(CineClock& clock, CardiacScene& scene, double framesPerSecond,
+  void draw(CineClock& clock, CardiacScene& scene, StereoDisplay& stereo, double framesPerSecond,
             CineClock::Clock::time_point now);
 
  private:
@@ -26,6 +27,10 @@ class ViewerPanel {
   void drawRenderer(CardiacScene& scene);
   // The phase slider (pauses on the chosen phase) and the temporal-interpolation checkbox.
   void drawPhaseControls(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
+
+  // The stereo mode (quad-buffer greyed out without a stereo visual), preset, eye separation and
+  // focal distance (docs/STEREO.md).
+  void drawStereo(StereoDisplay& stereo);
 
   std::vector<std::string> presetNames_;
   int preset_ = 0;

@@ -52,6 +52,8 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
       camera_(scene.renderer()) {
   openWindow(options);
   bridgeVtk();
+  stereoDisplay_ = std::make_unique<StereoDisplay>(renderWindow_, scene_.renderer(), stereo_);
+  if (options.stereo != StereoMode::QuadBuffer || stereo_) stereoDisplay_->setMode(options.stereo);
   initImGui();
 }
 
@@ -59,6 +61,7 @@ ViewerWindow::~ViewerWindow() {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  stereoDisplay_.reset();
   // VTK frees its GL resources while the context still exists.
   renderWindow_->RemoveRenderer(scene_.renderer());
   renderWindow_->Finalize();
@@ -76,11 +79,11 @@ void ViewerWindow::openWindow(const ViewerWindowOptions& options) {
     if (!initialised) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!initialised) throw NoWindowError("no display (GLFW: " + lastGlfwError + ")");
-  if (options.quadBufferStereo) {
+  if (options.stereo == StereoMode::QuadBuffer) {
     window_ = createWindow(options, true);
     if (!window_)
       std::cerr << "view: quad-buffer stereo is not available on this display (" << lastGlfwError
-                << "): showing mono\n";
+                << "): showing mono (the panel offers anaglyph, side-by-side and interlaced)\n";
     stereo_ = window_ != nullptr;
   }
   if (!window_) window_ = createWindow(options, false);
@@ -108,8 +111,7 @@ void ViewerWindow::bridgeVtk() {
   renderWindow_->SetFrameBlitModeToBlitToCurrent();
   if (stereo_) {
     renderWindow_->SetStereoCapableWindow(1);
-    renderWindow_->SetStereoTypeToCrystalEyes();
-    renderWindow_->SetStereoRender(1);
+    renderWindow_->SetStereoTypeToCrystalEyes();  // StereoDisplay turns stereo rendering on
   }
   // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
   renderWindow_->SetMultiSamples(0);
@@ -256,7 +258,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   glfwGetFramebufferSize(window_, &width, &height);
   const int* size = renderWindow_->GetSize();
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
-  renderWindow_->Render();
+  stereoDisplay_->render();
   reportFallback(scene_.fallBackOnFrameError());
   if (last) reportHeartFootprint();
 
@@ -264,7 +266,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
-  panel_.draw(clock_, scene_, fps, now);
+  panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(window_);

@@ -6,10 +6,12 @@
 // interpolation (the continuous cardiac time instead of the phase index).
 #include <vtkSmartPointer.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "CameraControl.h"
+#include "StereoDisplay.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
 
@@ -24,8 +26,10 @@ struct ViewerWindowOptions {
   int width = 1200;
   int height = 900;
   std::string title = "cardio4d";
-  bool quadBufferStereo = false;  // ask for a GLFW_STEREO visual (shutter glasses)
-  int exitAfterFrames = 0;        // > 0: close after that many frames (tests drive the window)
+  // The stereo output it opens with (the panel changes it); quad-buffer asks for a GLFW_STEREO
+  // visual (shutter glasses) and shows mono, saying so, where the display has none.
+  StereoMode stereo = StereoMode::Off;
+  int exitAfterFrames = 0;  // > 0: close after that many frames (tests drive the window)
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -38,7 +42,7 @@ class ViewerWindow {
  public:
   // Opens the window; throws NoWindowError naming why it could not. When quad-buffer stereo
   // is asked for but the display has no stereo visual, opens a mono window and says so on
-  // stderr.
+  // stderr (the panel still offers anaglyph, side-by-side and interlaced).
   ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& options);
   ~ViewerWindow();
   ViewerWindow(const ViewerWindow&) = delete;
@@ -76,6 +80,7 @@ class ViewerWindow {
   CineClock clock_;
   CameraControl camera_;
   ViewerPanel panel_;
+  std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported
 };

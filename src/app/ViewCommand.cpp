@@ -24,7 +24,10 @@ constexpr const char* usage =
     "                     [--size WxH] [--mapper NAME] [--exit-after-frames N]\n"
     "                     [--nan replace|refuse]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
-    "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off)\n"
+    "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
+    "               shutter glasses (mono, with a message, where the display has no stereo\n"
+    "               visual), red-cyan anaglyph, side by side for 3D monitors, row-interlaced\n"
+    "               for passive polarised monitors; the panel switches it (docs/STEREO.md)\n"
     "  --headless   render phases offscreen to PNG instead of opening the window\n"
     "  --out DIR    where headless PNGs go (default ./cardio4d-view)\n"
     "  --frames N   headless: N phases evenly over R-R (default every phase)\n"
@@ -53,15 +56,14 @@ Size parseSize(const std::string& text) {
   return s;
 }
 
-// Only quad-buffer (the window's own stereo visual) and off exist so far.
-bool wantsQuadBuffer(const std::string& mode) {
-  static const std::set<std::string> modes{"quad", "anaglyph", "side-by-side", "interlaced", "off"};
-  if (!modes.count(mode))
+const std::set<std::string> kStereoModes{"quad", "anaglyph", "side-by-side", "interlaced", "off"};
+
+std::string stereoOption(const ArgParser& args) {
+  const std::string mode = args.value("stereo", "off");
+  if (!kStereoModes.count(mode))
     throw UsageError("unknown --stereo mode '" + mode +
                      "' (known: quad, anaglyph, side-by-side, interlaced, off)");
-  if (mode != "quad" && mode != "off")
-    throw UsageError("stereo " + mode + " is not available yet (use quad or off)");
-  return mode == "quad";
+  return mode;
 }
 
 SceneMapper parseMapper(const std::string& name) {
@@ -102,7 +104,7 @@ int runView(const std::vector<std::string>& argv) {
   if (args.positionals().size() > 1)
     throw UsageError("view takes one INPUT, got '" + args.positionals()[1] + "' as well");
   const std::string input = args.positionals().empty() ? "phantom:" : args.positionals()[0];
-  const bool quadBuffer = wantsQuadBuffer(args.value("stereo", "off"));
+  const std::string stereo = stereoOption(args);
   const SceneMapper mapper = parseMapper(args.value("mapper", "hwrc"));
   const NanPolicy nan = nanOption(args);
   const std::optional<Size> size =
@@ -122,7 +124,7 @@ int runView(const std::vector<std::string>& argv) {
     window.height = size->height;
   }
   window.title = "cardio4d view - " + input;
-  window.quadBufferStereo = quadBuffer;
+  window.stereo = parseStereoMode(stereo);
   window.exitAfterFrames =
       args.has("exit-after-frames") ? positiveInteger(args, "exit-after-frames", 1) : 0;
 #else
@@ -142,7 +144,9 @@ int runView(const std::vector<std::string>& argv) {
   int status = 0;
   if (!args.has("headless") && runWindow(scene, window, status)) return status;
 #endif
-  if (quadBuffer) std::cerr << "view: quad-buffer stereo needs the window: rendering mono\n";
+  if (stereo != "off")
+    std::cerr << "view: stereo " << stereo
+              << " needs the window: rendering mono (render --stereo writes stereo images)\n";
   if (headless.frames > static_cast<int>(scene.phaseCount()))
     std::cerr << "view: " << input << " has " << scene.phaseCount() << " phases: rendering "
               << scene.phaseCount() << "\n";

@@ -28,7 +28,8 @@ class StereoCamera {
   // std::invalid_argument for a parallel-projection camera (stereo needs a perspective) and what
   // StereoRig throws.
   static StereoRig rig(vtkCamera* mono, double zeta, const StereoSettings& settings);
-  // Makes `eyeCamera` the `eye` of `rig` built from `mono` (copied first; `mono` is unchanged).
+  // Makes `eyeCamera` the `eye` of `rig` built from `mono` (which is unchanged); `eyeCamera` may
+  // be reused from frame to frame.
   static void apply(vtkCamera* mono, const StereoRig& rig, StereoEye eye, vtkCamera* eyeCamera);
   static vtkSmartPointer<vtkCamera> eyeCamera(vtkCamera* mono, const StereoRig& rig, StereoEye eye);
 };

@@ -182,17 +182,26 @@ TEST(ViewCommand, BadInputExitsTwoNamingIt) {
   EXPECT_NE(phantom.err.find("phases"), std::string::npos) << phantom.err;
 }
 
-TEST(ViewCommand, StereoModesNotYetAvailableExitTwo) {
+TEST(ViewCommand, StereoModesDrawBothEyesOfTheHeartInTheWindow) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   for (const char* mode : {"anaglyph", "side-by-side", "interlaced"}) {
-    const ViewRun run = view(std::string("--stereo ") + mode);
-    EXPECT_EQ(run.status, 2) << mode;
-    EXPECT_NE(run.err.find(std::string("stereo ") + mode + " is not available yet"),
-              std::string::npos)
-        << run.err;
+    const ViewRun run =
+        view(kPhantom + " --stereo " + mode + " --exit-after-frames 2 --size 320x240");
+    EXPECT_EQ(run.status, 0) << mode << ": " << run.err;
+    // "view: the last frame drew K of the M pixels in the heart's footprint", K > 0.
+    const auto at = run.out.find("the last frame drew ");
+    ASSERT_NE(at, std::string::npos) << mode << ": " << run.out;
+    EXPECT_GT(std::stoi(run.out.substr(at + 20)), 0) << mode << ": " << run.out;
   }
   const ViewRun unknown = view("--stereo holographic");
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("unknown --stereo mode 'holographic'"), std::string::npos);
+  const auto out = std::filesystem::temp_directory_path() / "cardio4d-view-stereo-test";
+  const ViewRun headless = view(
+      kPhantom + " --stereo anaglyph --headless --frames 1 --size 32x32 --out " + out.string());
+  std::filesystem::remove_all(out);
+  EXPECT_NE(headless.err.find("stereo anaglyph needs the window"), std::string::npos)
+      << headless.err;
 }
 
 TEST(ViewCommand, BadOptionsExitTwo) {
