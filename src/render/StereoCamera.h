@@ -18,7 +18,7 @@ class vtkCamera;
 namespace cardio {
 
 struct StereoSettings {
-  StereoPreset preset = StereoPreset::Paper;
+  StereoPreset preset = StereoPreset::Physical;
   PhysicalStereo physical;  // eye separation and focal distance (physical preset)
 };
 

@@ -64,6 +64,12 @@ std::array<double, 2> projectToPixel(const StereoRig& rig, StereoEye eye, const 
   return {(c[0] / c[3] + 1) / 2 * w - 0.5, (c[1] / c[3] + 1) / 2 * h - 0.5};
 }
 
+StereoSettings paper() {
+  StereoSettings s;
+  s.preset = StereoPreset::Paper;
+  return s;
+}
+
 StereoSettings physical() {
   StereoSettings s;
   s.preset = StereoPreset::Physical;
@@ -75,7 +81,7 @@ StereoSettings physical() {
 
 TEST(StereoCamera, EyeCamerasCarryTheRigsViewAndProjection) {
   const auto mono = makeCamera(cube(32), ViewSpec{});
-  for (const StereoSettings& settings : {StereoSettings{}, physical()}) {
+  for (const StereoSettings& settings : {paper(), physical()}) {
     const StereoRig rig = StereoCamera::rig(mono, 0.75, settings);
     for (StereoEye eye : {StereoEye::Left, StereoEye::Right}) {
       const auto camera = StereoCamera::eyeCamera(mono, rig, eye);
@@ -101,7 +107,7 @@ TEST(StereoCamera, EyeCamerasCarryTheRigsViewAndProjection) {
     }
   }
   const auto parallel = makeCamera(cube(32), ViewSpec::parse("0,0,1,parallel"));
-  EXPECT_THROW(StereoCamera::rig(parallel, 1.0, StereoSettings{}), std::invalid_argument);
+  EXPECT_THROW(StereoCamera::rig(parallel, 1.0, physical()), std::invalid_argument);
 }
 
 TEST(StereoRender, BrightVoxelLandsOnTheSameRowInBothEyesWhereTheRigProjectsIt) {
@@ -111,7 +117,7 @@ TEST(StereoRender, BrightVoxelLandsOnTheSameRowInBothEyesWhereTheRigProjectsIt) 
   const Vec3 world = volume.geometry().voxelToWorld({20.0, 15.0, 12.0});
   const int w = 160, h = 120;
   for (const std::string mapper : {"softrc", "hwrc", "3dtm", "vtk-gpu"}) {
-    for (const StereoSettings& settings : {StereoSettings{}, physical()}) {
+    for (const StereoSettings& settings : {paper(), physical()}) {
       RenderRequest request;
       request.mapper = mapper;
       request.width = w, request.height = h;
