@@ -42,10 +42,10 @@ const char* kUsage =
     "--suite interpolation [--phantom OPTIONS] [--phases N] [--size WxH] [--plot F]: at\n"
     "in-between times, phase k, the nearer phase and the temporal blend against the true heart\n"
     "(the phantom generated at that time), as HU RMSE and image RMSE; --plot writes the picture.\n"
-    "--suite stereo [--size WxH] [--repeats N]: hwrc on the phantom, mono against both eyes of\n"
-    "the physical stereo rig for each output (pair, anaglyph, sbs, sbs-half, interlaced) in\n"
-    "interleaved rounds: fps, stereo/mono fps ratio, each eye's RMSE against the reference\n"
-    "through the same eye camera, 3D texture uploads.\n";
+    "--suite stereo [--size WxH] [--repeats N] [--stereo-preset physical|paper]: hwrc on the\n"
+    "phantom, mono against both eyes of the stereo rig (physical by default) for each output\n"
+    "(pair, anaglyph, sbs, sbs-half, interlaced) in interleaved rounds: fps, stereo/mono fps\n"
+    "ratio, each eye's RMSE against the reference through the same eye camera, uploads.\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -367,6 +367,11 @@ int runStereoBench(const ArgParser& args, bool json) {
     if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
       throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
   c.repeats = args.integer("repeats", c.repeats);
+  try {
+    c.stereo.preset = parseStereoPreset(args.value("stereo-preset", "physical"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--stereo-preset: ") + e.what());
+  }
   const auto records =
       runStereoSuite(c, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
   std::cerr << "bench: multiresolution + stereo is not measured: the VOI multiresolution is not "
@@ -398,10 +403,11 @@ int runStereoBench(const ArgParser& args, bool json) {
 }
 
 int runBench(const std::vector<std::string>& argv) {
-  const ArgParser args(argv,
-                       {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
-                        "datasets", "head", "from", "frames", "phantom", "phases", "nan"},
-                       {"json", "large"});
+  const ArgParser args(
+      argv,
+      {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets", "datasets",
+       "head", "from", "frames", "phantom", "phases", "nan", "stereo-preset"},
+      {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
