@@ -31,8 +31,8 @@ StereoRig StereoCamera::rig(vtkCamera* mono, double zeta, const StereoSettings& 
 
 void StereoCamera::apply(vtkCamera* mono, const StereoRig& rig, StereoEye eye,
                          vtkCamera* eyeCamera) {
-  // Field by field, not DeepCopy: VTK 9.1's DeepCopy into a camera that already holds an explicit
-  // matrix leaves it dangling (the viewer reuses its eye camera).
+  // Field by field: the eye takes the mono camera's pose and clipping range and nothing else (the
+  // renderers use no user or model transform), and its own frustum below.
   eyeCamera->SetParallelProjection(0);
   // Translate(s, 0, 0) * V is the camera moved by -s along its right vector (the first row of
   // the view rotation); the focal point moves with it, so the view axes stay parallel.
