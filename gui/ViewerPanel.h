@@ -2,8 +2,9 @@
 // The workstation's Dear ImGui panel: phase (k / N, R-R %), cardiac time, smoothed frame rate,
 // an editable heart rate that sets the cine rate, play/pause, step, a phase slider, the
 // temporal-interpolation switch, the transfer-function preset and the renderer (hwrc, vtk-gpu
-// or softrc) with HWRC's phase residency, and dynamic multiresolution (paper 3.4): the VOI box
-// (size as a fraction of the volume, centre), n and the context adjustment.
+// or softrc) with HWRC's phase residency, dynamic multiresolution (paper 3.4): the VOI box
+// (size as a fraction of the volume, centre), n and the context adjustment, and the stereo
+// output.
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 namespace cardio {
 
 class CardiacScene;
+class StereoDisplay;
 
 class ViewerPanel {
  public:
@@ -19,7 +21,7 @@ class ViewerPanel {
 
   // Draws the panel inside the current ImGui frame and applies what the user changed to the
   // clock and the scene.
-  void draw(CineClock& clock, CardiacScene& scene, double framesPerSecond,
+  void draw(CineClock& clock, CardiacScene& scene, StereoDisplay& stereo, double framesPerSecond,
             CineClock::Clock::time_point now);
 
  private:
@@ -30,6 +32,10 @@ class ViewerPanel {
 
   // The multiresolution controls; applies every change to the scene at once (uniforms).
   void drawMultiresolution(CardiacScene& scene);
+
+  // The stereo mode (quad-buffer greyed out without a stereo visual), preset, eye separation and
+  // focal distance (docs/STEREO.md).
+  void drawStereo(StereoDisplay& stereo);
 
   std::vector<std::string> presetNames_;
   int preset_ = 0;

@@ -60,6 +60,8 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
       camera_(scene.renderer()) {
   openWindow(options);
   bridgeVtk();
+  stereoDisplay_ = std::make_unique<StereoDisplay>(renderWindow_, scene_.renderer(), stereo_);
+  if (options.stereo != StereoMode::QuadBuffer || stereo_) stereoDisplay_->setMode(options.stereo);
   initImGui();
   if (gating_) {
     gatedDisplay_ = std::make_unique<GatedDisplay>(scene_, *gating_);
@@ -74,6 +76,7 @@ ViewerWindow::~ViewerWindow() {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  stereoDisplay_.reset();
   // VTK frees its GL resources while the context still exists.
   renderWindow_->RemoveRenderer(scene_.renderer());
   renderWindow_->Finalize();
@@ -91,11 +94,11 @@ void ViewerWindow::openWindow(const ViewerWindowOptions& options) {
     if (!initialised) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!initialised) throw NoWindowError("no display (GLFW: " + lastGlfwError + ")");
-  if (options.quadBufferStereo) {
+  if (options.stereo == StereoMode::QuadBuffer) {
     window_ = createWindow(options, true);
     if (!window_)
       std::cerr << "view: quad-buffer stereo is not available on this display (" << lastGlfwError
-                << "): showing mono\n";
+                << "): showing mono (the panel offers anaglyph, side-by-side and interlaced)\n";
     stereo_ = window_ != nullptr;
   }
   if (!window_) window_ = createWindow(options, false);
@@ -123,8 +126,7 @@ void ViewerWindow::bridgeVtk() {
   renderWindow_->SetFrameBlitModeToBlitToCurrent();
   if (stereo_) {
     renderWindow_->SetStereoCapableWindow(1);
-    renderWindow_->SetStereoTypeToCrystalEyes();
-    renderWindow_->SetStereoRender(1);
+    renderWindow_->SetStereoTypeToCrystalEyes();  // StereoDisplay turns stereo rendering on
   }
   // HWRC reads the opaque depth, which it does not get from a multisampled framebuffer.
   renderWindow_->SetMultiSamples(0);
@@ -266,7 +268,7 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
-  panel_.draw(clock_, scene_, fps, now);
+  panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -314,7 +316,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   glfwGetFramebufferSize(window_, &width, &height);
   const int* size = renderWindow_->GetSize();
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
-  renderWindow_->Render();
+  stereoDisplay_->render();
   reportFallback(scene_.fallBackOnFrameError());
   if (last) reportHeartFootprint();
   const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
@@ -338,7 +340,7 @@ void ViewerWindow::drawGatedFrame(bool last) {
   glfwGetFramebufferSize(window_, &width, &height);
   const int* size = renderWindow_->GetSize();
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
-  renderWindow_->Render();
+  stereoDisplay_->render();
   renderWindow_->WaitForCompletion();  // glFinish: the render time, not the time to queue it
   const double renderedS = EcgSource::nowS();
   reportFallback(scene_.fallBackOnFrameError());

@@ -12,6 +12,7 @@
 
 #include "CameraControl.h"
 #include "EcgPanel.h"
+#include "StereoDisplay.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
 
@@ -28,10 +29,12 @@ struct ViewerWindowOptions {
   int width = 1200;
   int height = 900;
   std::string title = "cardio4d";
-  bool quadBufferStereo = false;  // ask for a GLFW_STEREO visual (shutter glasses)
-  int exitAfterFrames = 0;        // > 0: close after that many frames (tests drive the window)
-  double exitAfterSeconds = 0;    // > 0: close after that long
-  std::string screenshot;         // non-empty: the last frame (panels included) to this PNG
+  // The stereo output it opens with (the panel changes it); quad-buffer asks for a GLFW_STEREO
+  // visual (shutter glasses) and shows mono, saying so, where the display has none.
+  StereoMode stereo = StereoMode::Off;
+  int exitAfterFrames = 0;      // > 0: close after that many frames (tests drive the window)
+  double exitAfterSeconds = 0;  // > 0: close after that long
+  std::string screenshot;       // non-empty: the last frame (panels included) to this PNG
   // The ECG gating (view --ecg): the heart follows it instead of the free cine clock. Each
   // change between gated and free-running is printed on stdout ("gating: ..."), and a summary
   // line when the window closes.
@@ -48,7 +51,7 @@ class ViewerWindow {
  public:
   // Opens the window; throws NoWindowError naming why it could not. When quad-buffer stereo
   // is asked for but the display has no stereo visual, opens a mono window and says so on
-  // stderr.
+  // stderr (the panel still offers anaglyph, side-by-side and interlaced).
   ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& options);
   ~ViewerWindow();
   ViewerWindow(const ViewerWindow&) = delete;
@@ -102,6 +105,7 @@ class ViewerWindow {
   CineClock clock_;
   CameraControl camera_;
   ViewerPanel panel_;
+  std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported
 };

@@ -21,6 +21,7 @@
 #include "bench/MatchedError.h"
 #include "bench/MultiresBenchmark.h"
 #include "bench/RaycastBenchmark.h"
+#include "bench/StereoBenchmark.h"
 
 namespace cardio {
 namespace {
@@ -63,7 +64,11 @@ const char* kUsage =
     "[--plot F]: dynamic multiresolution (paper 3.4) with the VOI at 10, 30, 60 % of the volume\n"
     "and n = 2, 3, 4, each adjustment (none, lambda 1.9, exact) against the uniform small-step\n"
     "image rendered beside it: speed-up, RMSE in the VOI region and in the context; --plot\n"
-    "writes the Fig. 12-style picture (VOI 30 %, n = 3).\n";
+    "writes the Fig. 12-style picture (VOI 30 %, n = 3).\n"
+    "--suite stereo [--size WxH] [--repeats N] [--stereo-preset physical|paper]: hwrc on the\n"
+    "phantom, mono against both eyes of the stereo rig (physical by default) for each output\n"
+    "(pair, anaglyph, sbs, sbs-half, interlaced) in interleaved rounds: fps, stereo/mono fps\n"
+    "ratio, each eye's RMSE against the reference through the same eye camera, uploads.\n";
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -507,12 +512,53 @@ int runMultiresBench(const ArgParser& args, bool json) {
   return 0;
 }
 
+int runStereoBench(const ArgParser& args, bool json) {
+  StereoSuiteConfig c;
+  if (auto size = args.value("size"))
+    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
+      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
+  c.repeats = args.integer("repeats", c.repeats);
+  try {
+    c.stereo.preset = parseStereoPreset(args.value("stereo-preset", "physical"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--stereo-preset: ") + e.what());
+  }
+  const auto records =
+      runStereoSuite(c, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+  std::cerr << "bench: multiresolution + stereo is not measured: the VOI multiresolution is not "
+               "in this build\n";
+  if (!json)
+    std::printf("%-11s %9s %9s %8s %7s %9s %10s %7s\n", "output", "ms render", "ms compose", "fps",
+                "ratio", "rmse left", "rmse right", "uploads");
+  for (const StereoRecord& r : records) {
+    if (json)
+      std::cout
+          << nlohmann::json{{"suite", "stereo"},
+                            {"mapper", c.mapper},
+                            {"output", r.output},
+                            {"size", std::to_string(c.width) + "x" + std::to_string(c.height)},
+                            {"ms_render", r.msRender},
+                            {"ms_compose", r.msCompose},
+                            {"fps", r.fps()},
+                            {"ratio", r.ratio},
+                            {"rmse_left", r.rmseLeft},
+                            {"rmse_right", r.rmseRight},
+                            {"uploads", r.uploads}}
+                 .dump()
+          << std::endl;
+    else
+      std::printf("%-11s %9.2f %10.2f %8.2f %7.3f %9.3f %10.3f %7d\n", r.output.c_str(), r.msRender,
+                  r.msCompose, r.fps(), r.ratio, r.rmseLeft, r.rmseRight, r.uploads);
+  }
+  return 0;
+}
+
 int runBench(const std::vector<std::string>& argv) {
-  const ArgParser args(
-      argv,
-      {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets", "datasets",
-       "head", "from", "frames", "phantom", "phases", "jitter", "ert", "rows", "nan"},
-      {"json", "large"});
+  const ArgParser args(argv,
+                       {"suite", "plot", "size", "views", "repeats", "steps", "mappers", "presets",
+                        "datasets", "head", "from", "frames", "phantom", "phases", "jitter", "ert",
+                        "rows", "nan", "stereo-preset"},
+                       {"json", "large"});
   if (args.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -523,6 +569,7 @@ int runBench(const std::vector<std::string>& argv) {
   if (args.value("suite", "") == "floors") return runFloorBench(args, json);
   if (args.value("suite", "") == "mpr") return runMprBench(args, json);
   if (args.value("suite", "") == "multires") return runMultiresBench(args, json);
+  if (args.value("suite", "") == "stereo") return runStereoBench(args, json);
   const auto emit = [&](const BenchmarkRecord& r) {
     if (json)
       std::cout << r.toJson() << std::endl;
@@ -555,8 +602,9 @@ int runBench(const std::vector<std::string>& argv) {
       }
       config = RaycastSuiteConfig::full(head);
     } else
-      throw UsageError("unknown suite '" + suite +
-                       "' (known: raycast, quick, 4d, interpolation, floors, mpr, multires)");
+      throw UsageError(
+          "unknown suite '" + suite +
+          "' (known: raycast, quick, 4d, interpolation, floors, mpr, multires, stereo)");
     applyOverrides(args, config);
     records = runRaycastSuite(
         config, emit, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

@@ -16,6 +16,7 @@
 #include "core/VoiStepPolicy.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
+#include "render/StereoCamera.h"
 
 class vtkVolumeMapper;
 
@@ -36,13 +37,24 @@ struct RenderRequest {
   std::optional<double> cardiacTime;
   // Dynamic multiresolution (paper 3.4) for hwrc and softrc; the other mappers refuse it.
   std::optional<VoiStepPolicy> multires;
+  // Both eyes of this rig (render/StereoCamera) instead of the mono camera, one after the other
+  // with one mapper, so its textures and skip grid serve both: the result's image is the left
+  // eye, rightEye the right one, milliseconds the median of a whole pair. Each eye is
+  // width x height, for a display of that aspect.
+  std::optional<StereoSettings> stereo;
 };
 
 struct RenderResult {
   RgbaImage image;
   double milliseconds = 0.0;  // median wall time of one render (set-up and uploads excluded)
   double step = 0.0;          // the step actually used, voxels
+  RgbaImage rightEye;         // the right eye when the request asked for stereo
+  int volumeUploads = -1;     // hwrc, 3dtm: the mapper's 3D texture uploads in all (else -1)
 };
+
+// The cameras a request renders through: the mono camera, or the left and right eye.
+std::vector<vtkSmartPointer<vtkCamera>> requestCameras(const VolumeGeometry& geometry,
+                                                       const RenderRequest& request);
 
 using MapperFunction =
     std::function<RenderResult(const Volume&, const TransferFunction&, const RenderRequest&)>;
