@@ -525,10 +525,8 @@ int runStereoBench(const ArgParser& args, bool json) {
   }
   const auto records =
       runStereoSuite(c, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
-  std::cerr << "bench: multiresolution + stereo is not measured: the VOI multiresolution is not "
-               "in this build\n";
   if (!json)
-    std::printf("%-11s %9s %9s %8s %7s %9s %10s %7s\n", "output", "ms render", "ms compose", "fps",
+    std::printf("%-14s %9s %9s %8s %7s %9s %10s %7s\n", "output", "ms render", "ms compose", "fps",
                 "ratio", "rmse left", "rmse right", "uploads");
   for (const StereoRecord& r : records) {
     if (json)
@@ -547,7 +545,7 @@ int runStereoBench(const ArgParser& args, bool json) {
                  .dump()
           << std::endl;
     else
-      std::printf("%-11s %9.2f %10.2f %8.2f %7.3f %9.3f %10.3f %7d\n", r.output.c_str(), r.msRender,
+      std::printf("%-14s %9.2f %10.2f %8.2f %7.3f %9.3f %10.3f %7d\n", r.output.c_str(), r.msRender,
                   r.msCompose, r.fps(), r.ratio, r.rmseLeft, r.rmseRight, r.uploads);
   }
   return 0;

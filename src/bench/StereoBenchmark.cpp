@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "core/ImageError.h"
+#include "core/Median.h"
 #include "core/StereoComposer.h"
+#include "core/VoiStepPolicy.h"
 #include "io/PresetLibrary.h"
 #include "io/SeriesLoader.h"
 #include "render/OffscreenRender.h"
@@ -14,28 +16,42 @@ namespace cardio {
 
 namespace {
 
-const std::vector<std::string> kOutputs = {"mono", "pair",     "anaglyph",
-                                           "sbs",  "sbs-half", "interlaced"};
+const std::vector<std::string> kOutputs = {
+    "mono", "pair", "anaglyph", "sbs", "sbs-half", "interlaced", "mono+multires", "pair+multires"};
+const std::string kMultires = "+multires";
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
+bool multires(const std::string& output) {
+  return output.size() > kMultires.size() &&
+         output.compare(output.size() - kMultires.size(), kMultires.size(), kMultires) == 0;
 }
 
-RenderRequest requestFor(const StereoSuiteConfig& c, const std::string& output) {
+std::string baseOutput(const std::string& output) {
+  return multires(output) ? output.substr(0, output.size() - kMultires.size()) : output;
+}
+
+// Rows named OUTPUT+multires add the multires suite's headline setting (paper 3.4: VOI 30 % of
+// the volume, n = 3, exact adjustment) to OUTPUT.
+RenderRequest requestFor(const StereoSuiteConfig& c, const std::string& row,
+                         const VolumeGeometry& geometry) {
+  const std::string output = baseOutput(row);
   RenderRequest r;
   r.mapper = c.mapper;
   r.step = c.step;
   r.width = c.width;
   r.height = c.height;
   r.repeats = c.repeats;
+  if (multires(row)) {
+    const auto [low, high] = VoiStepPolicy::centredBox(geometry, 0.3);
+    r.multires = VoiStepPolicy(low, high, 3, MultiresAdjust::Exact);
+  }
   if (output == "mono") return r;
   r.stereo = c.stereo;
   return r;
 }
 
 // Milliseconds of the best of `repeats` compositions.
-double composeMs(const std::string& output, const RenderResult& eyes, int repeats) {
+double composeMs(const std::string& row, const RenderResult& eyes, int repeats) {
+  const std::string output = baseOutput(row);
   if (output == "mono" || output == "pair") return 0.0;
   const StereoOutput o = StereoComposer::parse(output);
   std::vector<double> ms;
@@ -65,15 +81,16 @@ std::vector<StereoRecord> runStereoSuite(const StereoSuiteConfig& c,
   for (int round = 0; round < c.rounds; ++round) {
     progress("round " + std::to_string(round + 1) + " of " + std::to_string(c.rounds));
     for (std::size_t o = 0; o < kOutputs.size(); ++o) {
-      last[o] = renderTimed(volume, tf, requestFor(c, kOutputs[o]));
+      last[o] = renderTimed(volume, tf, requestFor(c, kOutputs[o], volume.geometry()));
       render[o].push_back(last[o].milliseconds);
       compose[o].push_back(composeMs(kOutputs[o], last[o], c.repeats));
     }
   }
-  // The references through the same cameras: mono and the eyes.
+  // The references through the same cameras: mono and the eyes (uniform, for the multires rows
+  // too: their error includes what the coarse context costs).
   progress("references (mono and both eyes)");
   auto reference = [&](const std::string& output) {
-    RenderRequest r = requestFor(c, output);
+    RenderRequest r = requestFor(c, output, volume.geometry());
     r.mapper = "reference";
     r.repeats = 1;
     return renderTimed(volume, tf, r);
@@ -87,13 +104,21 @@ std::vector<StereoRecord> runStereoSuite(const StereoSuiteConfig& c,
     r.msRender = median(render[o]);
     r.msCompose = median(compose[o]);
     r.uploads = last[o].volumeUploads;
-    const RenderResult& ref = r.output == "mono" ? refMono : refEyes;
+    const bool mono = baseOutput(r.output) == "mono";
+    const RenderResult& ref = mono ? refMono : refEyes;
     r.rmseLeft = ImageError::footprint(last[o].image, ref.image).rmse;
-    r.rmseRight = r.output == "mono" ? r.rmseLeft
-                                     : ImageError::footprint(last[o].rightEye, ref.rightEye).rmse;
+    r.rmseRight = mono ? r.rmseLeft : ImageError::footprint(last[o].rightEye, ref.rightEye).rmse;
     records.push_back(r);
   }
-  for (StereoRecord& r : records) r.ratio = r.fps() / records.front().fps();
+  // Each row against the mono frame with the same multiresolution setting.
+  auto fpsOf = [&](const std::string& output) {
+    return std::find_if(records.begin(), records.end(),
+                        [&](const StereoRecord& r) { return r.output == output; })
+        ->fps();
+  };
+  const double monoFps = fpsOf("mono"), monoMultiresFps = fpsOf("mono" + kMultires);
+  for (StereoRecord& r : records)
+    r.ratio = r.fps() / (multires(r.output) ? monoMultiresFps : monoFps);
   return records;
 }
 

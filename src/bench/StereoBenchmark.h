@@ -4,7 +4,8 @@
 // the stereo rig with one set of textures, then the eyes are composed; its fps is set against
 // the mono frame's, measured side by side in the same run (interleaved rounds, medians). Each
 // eye is measured against the converged reference rendered through the same eye camera, the mono
-// frame against the mono reference.
+// frame against the mono reference. Two more rows, mono+multires and pair+multires, add dynamic
+// multiresolution (VOI 30 %, n = 3, exact) to both, their ratio taken between them.
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,10 +26,11 @@ struct StereoSuiteConfig {
 };
 
 struct StereoRecord {
-  std::string output;                  // mono, pair, anaglyph, sbs, sbs-half, interlaced
-  double msRender = 0;                 // mono: one frame; stereo: both eyes
-  double msCompose = 0;                // StereoComposer (0 for mono and pair)
-  double ratio = 0;                    // (stereo fps) / (mono fps); 1 for mono
+  // mono, pair, anaglyph, sbs, sbs-half, interlaced, mono+multires, pair+multires
+  std::string output;
+  double msRender = 0;   // mono: one frame; stereo: both eyes
+  double msCompose = 0;  // StereoComposer (0 for mono and pair)
+  double ratio = 0;      // (stereo fps) / (mono fps, with the same multiresolution); 1 for mono
   double rmseLeft = 0, rmseRight = 0;  // 0..255 over the footprint; mono: both its own
   int uploads = -1;  // the mapper's 3D texture uploads for the whole row (-1: none kept)
 
