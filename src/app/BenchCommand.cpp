@@ -12,16 +12,16 @@
 
 #include "ArgParser.h"
 #include "MprBench.h"
+#include "MultiresBench.h"
 #include "NanOption.h"
+#include "StereoBench.h"
 #include "Command.h"
 #include "bench/BenchmarkPlot.h"
 #include "bench/CineBenchmark.h"
 #include "bench/ErrorFloorBenchmark.h"
 #include "bench/InterpolationBenchmark.h"
 #include "bench/MatchedError.h"
-#include "bench/MultiresBenchmark.h"
 #include "bench/RaycastBenchmark.h"
-#include "bench/StereoBenchmark.h"
 
 namespace cardio {
 namespace {
@@ -462,92 +462,6 @@ int runFloorBench(const ArgParser& args, bool json) {
   };
   runFloorSuite(config, print, print, print,
                 [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
-  return 0;
-}
-
-int runMultiresBench(const ArgParser& args, bool json) {
-  MultiresSuiteConfig config;
-  if (auto phantom = args.value("phantom"))
-    config.input = "phantom:" + *phantom + (phantom->empty() ? "" : ",") + "phases=1";
-  if (auto size = args.value("size")) {
-    if (std::sscanf(size->c_str(), "%dx%d", &config.width, &config.height) != 2 ||
-        config.width < 8 || config.height < 8 || config.width > 8192 || config.height > 8192)
-      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
-  }
-  config.repeats = args.integer("repeats", config.repeats);
-  config.mapper = args.value("mappers", config.mapper);
-  config.picture = args.value("plot", "");
-  if (!json)
-    std::printf("%5s %2s %-7s %8s %8s %7s %7s %8s %8s %8s %8s\n", "voi", "n", "adjust", "fps",
-                "uniform", "speedup", "samples", "rmse_voi", "rmse_ctx", "voi_ref", "uni_ref");
-  runMultiresSuite(
-      config,
-      [&](const MultiresRecord& r) {
-        if (json)
-          std::cout << nlohmann::json{{"suite", "multires"},
-                                      {"mapper", config.mapper},
-                                      {"voi_fraction", r.voiFraction},
-                                      {"n", r.n},
-                                      {"adjust", r.adjust},
-                                      {"lambda", r.lambda},
-                                      {"fps", r.fps()},
-                                      {"uniform_fps", 1000.0 / r.uniformMs},
-                                      {"speedup", r.speedup()},
-                                      {"sample_estimate", r.sampleEstimate},
-                                      {"rmse_voi", r.rmseVoi},
-                                      {"rmse_context", r.rmseContext},
-                                      {"rmse_voi_reference", r.rmseVoiReference},
-                                      {"uniform_rmse_voi_reference", r.uniformRmseVoiReference},
-                                      {"voi_pixels", r.voiPixels},
-                                      {"context_pixels", r.contextPixels}}
-                           .dump()
-                    << std::endl;
-        else
-          std::printf("%5.2f %2d %-7s %8.2f %8.2f %7.2f %7.2f %8.3f %8.3f %8.3f %8.3f\n",
-                      r.voiFraction, r.n, r.adjust.c_str(), r.fps(), 1000.0 / r.uniformMs,
-                      r.speedup(), r.sampleEstimate, r.rmseVoi, r.rmseContext, r.rmseVoiReference,
-                      r.uniformRmseVoiReference);
-      },
-      [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
-  return 0;
-}
-
-int runStereoBench(const ArgParser& args, bool json) {
-  StereoSuiteConfig c;
-  if (auto size = args.value("size"))
-    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
-      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
-  c.repeats = args.integer("repeats", c.repeats);
-  try {
-    c.stereo.preset = parseStereoPreset(args.value("stereo-preset", "physical"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--stereo-preset: ") + e.what());
-  }
-  const auto records =
-      runStereoSuite(c, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
-  if (!json)
-    std::printf("%-14s %9s %9s %8s %7s %9s %10s %7s\n", "output", "ms render", "ms compose", "fps",
-                "ratio", "rmse left", "rmse right", "uploads");
-  for (const StereoRecord& r : records) {
-    if (json)
-      std::cout
-          << nlohmann::json{{"suite", "stereo"},
-                            {"mapper", c.mapper},
-                            {"output", r.output},
-                            {"size", std::to_string(c.width) + "x" + std::to_string(c.height)},
-                            {"ms_render", r.msRender},
-                            {"ms_compose", r.msCompose},
-                            {"fps", r.fps()},
-                            {"ratio", r.ratio},
-                            {"rmse_left", r.rmseLeft},
-                            {"rmse_right", r.rmseRight},
-                            {"uploads", r.uploads}}
-                 .dump()
-          << std::endl;
-    else
-      std::printf("%-14s %9.2f %10.2f %8.2f %7.3f %9.3f %10.3f %7d\n", r.output.c_str(), r.msRender,
-                  r.msCompose, r.fps(), r.ratio, r.rmseLeft, r.rmseRight, r.uploads);
-  }
   return 0;
 }
 
