@@ -121,23 +121,11 @@ nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool i
   const std::vector<GateFrame> frames = simulation.run();
   const SyncError e =
       SyncError::measure(frames, ecg, o.clock, simulation.gatedAtS() + kSettleS, scenario.stepAtS);
-  nlohmann::json j = {{"scenario", scenario.name},
-                      {"mode", modeName(mode)},
-                      {"clock", "simulated"},
-                      {"interpolated", interpolated},
-                      {"frames", e.frames},
-                      {"mean_ms", e.meanMs},
-                      {"p95_ms", e.p95Ms},
-                      {"max_ms", e.maxMs},
-                      {"skipped", e.skipped},
-                      {"repeated", e.repeated},
-                      {"max_backward_phases", e.maxBackwardPhases},
-                      {"over_budget", e.overBudget},
-                      {"mean_step", e.meanStep},
-                      {"mean_resolution", e.meanResolution},
-                      {"detector", detector},
-                      {"render_mode", renderModeName(o.renderMode)},
+  nlohmann::json j = {{"scenario", scenario.name}, {"mode", modeName(mode)},
+                      {"clock", "simulated"},      {"interpolated", interpolated},
+                      {"detector", detector},      {"render_mode", renderModeName(o.renderMode)},
                       {"source", scenario.source}};
+  j.update(e.toJson());
   if (e.pvcDisturbedBeats >= 0) {
     j["pvc_disturbed_beats"] = e.pvcDisturbedBeats;
     j["pvc_disturbed_beats_after_pause"] = e.pvcLaterDisturbedBeats;

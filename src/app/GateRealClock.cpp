@@ -94,16 +94,6 @@ nlohmann::json runRealClock(const RealClockRun& run) {
       {"mode", run.clock.mode == GatingMode::Delayed ? "delayed" : "predictive"},
       {"clock", "real"},
       {"interpolated", run.clock.interpolation},
-      {"frames", e.frames},
-      {"mean_ms", e.meanMs},
-      {"p95_ms", e.p95Ms},
-      {"max_ms", e.maxMs},
-      {"skipped", e.skipped},
-      {"repeated", e.repeated},
-      {"max_backward_phases", e.maxBackwardPhases},
-      {"over_budget", e.overBudget},
-      {"mean_step", e.meanStep},
-      {"mean_resolution", e.meanResolution},
       {"detector", run.detector},
       {"render_mode", renderModeName(RenderMode::Mono)},
       {"source", run.source},
@@ -113,6 +103,7 @@ nlohmann::json runRealClock(const RealClockRun& run) {
       {"frames_free", gating.framesFree()},
       {"mean_frame_ms", frames.empty() ? 0.0 : 1000 * frameSum / frames.size()},
       {"calibration_ms", {1000 * c.perFrameS, 1000 * c.perStepS}}};
+  j.update(e.toJson());
   if (e.pvcDisturbedBeats >= 0) j["pvc_disturbed_beats"] = e.pvcDisturbedBeats;
   if (e.stepSettleBeats >= 0) j["step_settle_beats"] = e.stepSettleBeats;
   return j;

@@ -133,4 +133,17 @@ SyncError SyncError::measure(const std::vector<GateFrame>& frames, const EcgSign
   return s;
 }
 
+nlohmann::json SyncError::toJson() const {
+  return {{"frames", frames},
+          {"mean_ms", meanMs},
+          {"p95_ms", p95Ms},
+          {"max_ms", maxMs},
+          {"skipped", skipped},
+          {"repeated", repeated},
+          {"max_backward_phases", maxBackwardPhases},
+          {"over_budget", overBudget},
+          {"mean_step", meanStep},
+          {"mean_resolution", meanResolution}};
+}
+
 }  // namespace cardio

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "ecg/EcgSignal.h"
 #include "ecg/GateSimulation.h"
 
@@ -37,6 +39,9 @@ struct SyncError {
   // The signed error of one frame (ms) and the true cycle it falls in; false when unscorable.
   static bool frameError(const GateFrame& frame, const std::vector<double>& rPeaksS,
                          GatingMode mode, double& errorMs, std::size_t& cycle);
+  // frames, mean/p95/max_ms, skipped, repeated, max_backward_phases, over_budget, mean_step and
+  // mean_resolution: the fields of `gate --json` both clocks share.
+  nlohmann::json toJson() const;
 };
 
 }  // namespace cardio
