@@ -12,32 +12,16 @@
 #include <sstream>
 #include <string>
 
+#include "support/CliRun.h"
 #include "support/TempDir.h"
 
 namespace {
 
+using cardio::cardio4d;
+using cardio::CliRun;
+using cardio::slurp;
 using cardio::TempDir;
 using nlohmann::json;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command =
-      std::string("'") + CARDIO4D_BINARY + "' " + arguments + " > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
 
 // The phantom's exact volumes for 5 phases at EF 0.6 (RV EF 0.85 x 0.6): its truth.json.
 json truthOf(const std::string& options, const TempDir& dir) {

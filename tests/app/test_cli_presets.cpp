@@ -12,27 +12,18 @@
 #include <sstream>
 #include <string>
 
+#include "support/CliRun.h"
 #include "support/TempDir.h"
 
 namespace {
 
+using cardio::CliRun;
+using cardio::slurp;
 using cardio::TempDir;
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
 // Runs cardio4d with XDG_CONFIG_HOME pointing into `dir`, so no real user folder is read.
-CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
+CliRun withOwnConfig(const std::string& arguments, const TempDir& dir) {
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
   const std::string command = "XDG_CONFIG_HOME='" + dir.file("config") + "' '" + CARDIO4D_BINARY +
                               "' " + arguments + " > '" + out + "' 2> '" + err + "'";
@@ -49,7 +40,7 @@ TEST(CliPresets, ListsTheShippedPresetsAndAUsersOwn) {
   TempDir dir;
   write(fs::path(dir.file("config")) / "cardio4d/presets/window-level/brain.json",
         R"({"window": 80, "level": 40})");
-  const CliRun run = cardio4d("presets --json", dir);
+  const CliRun run = withOwnConfig("presets --json", dir);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["transfer_functions"]["cardiac"],
@@ -64,7 +55,7 @@ TEST(CliPresets, AMalformedPresetStopsTheCommandNamingTheFile) {
   const fs::path bad = fs::path(dir.file("config")) / "cardio4d/presets/transfer-functions/x.json";
   write(bad, "{\"opacity\": [}");
   for (const char* command : {"presets", "render phantom:size=16 --out x.png"}) {
-    const CliRun run = cardio4d(command, dir);
+    const CliRun run = withOwnConfig(command, dir);
     EXPECT_EQ(run.status, 2) << command;
     EXPECT_NE(run.err.find("preset file " + bad.string() + ": not JSON"), std::string::npos)
         << run.err;
@@ -74,7 +65,7 @@ TEST(CliPresets, AMalformedPresetStopsTheCommandNamingTheFile) {
 TEST(CliPresets, BenchRefusesSettingsItCannotApply) {
   TempDir dir;
   for (const char* args : {"--jitter maybe", "--ert 1.5", "--ert none", "--repeats 0"}) {
-    const CliRun run = cardio4d(std::string("bench --suite quick ") + args, dir);
+    const CliRun run = withOwnConfig(std::string("bench --suite quick ") + args, dir);
     EXPECT_EQ(run.status, 2) << args;
     EXPECT_FALSE(run.err.empty()) << args;
   }

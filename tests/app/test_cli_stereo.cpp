@@ -12,31 +12,12 @@
 
 #include "core/StereoComposer.h"
 #include "io/ImageFile.h"
+#include "support/CliRun.h"
 #include "support/TempDir.h"
 
 namespace {
 
 using namespace cardio;
-
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command =
-      std::string("'") + CARDIO4D_BINARY + "' " + arguments + " > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
 
 const std::string kRender = "render phantom:size=48,phases=2 --mapper softrc --no-jitter ";
 

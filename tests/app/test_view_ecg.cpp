@@ -79,9 +79,9 @@ TEST(ViewEcg, TheViewerGatesToALiveSourceAtItsRate) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir;
   const LiveRun r = cardio4d("view " + kSmallView +
-                             "--ecg synthetic:hr=90,seed=3 --gating predictive "
-                             "--exit-after-seconds 5",
-                         dir);
+                                 "--ecg synthetic:hr=90,seed=3 --gating predictive "
+                                 "--exit-after-seconds 5",
+                             dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> lines = gatingLines(r);
   auto s = summaryOf(lines);
@@ -103,9 +103,9 @@ TEST(ViewEcg, LeadsOffRunFreeAtTheLastRateAndTheGatingResumes) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir;
   const LiveRun r = cardio4d("view " + kSmallView +
-                             "--ecg synthetic:hr=90,seed=3,disconnect=4:1.5 "
-                             "--exit-after-seconds 10",
-                         dir);
+                                 "--ecg synthetic:hr=90,seed=3,disconnect=4:1.5 "
+                                 "--exit-after-seconds 10",
+                             dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> lines = gatingLines(r);
   // gated, then free-running because the source disconnected, then gated again.

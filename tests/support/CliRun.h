@@ -1,0 +1,35 @@
+#pragma once
+// Runs this build's cardio4d binary with (shell-quoted) arguments, stdout and stderr captured in
+// files of `dir`: what the command-line tests assert on.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "support/TempDir.h"
+
+namespace cardio {
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct CliRun {
+  int status;  // the exit status; -1 when the command did not exit normally
+  std::string out, err;
+};
+
+inline CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string command =
+      std::string("'") + CARDIO4D_BINARY + "' " + arguments + " > '" + out + "' 2> '" + err + "'";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+}  // namespace cardio
