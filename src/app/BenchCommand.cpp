@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ArgParser.h"
+#include "SizeOption.h"
 #include "MprBench.h"
 #include "MultiresBench.h"
 #include "NanOption.h"
@@ -81,9 +82,9 @@ std::vector<std::string> splitList(const std::string& text, char sep) {
 
 void applyOverrides(const ArgParser& args, RaycastSuiteConfig& c) {
   if (auto size = args.value("size")) {
-    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2 || c.width < 8 ||
-        c.height < 8 || c.width > 8192 || c.height > 8192)
-      throw UsageError("--size expects WxH, e.g. 800x800, got '" + *size + "'");
+    const Size s = parseSize(*size, 8, 8192);
+    c.width = s.width;
+    c.height = s.height;
   }
   c.views = args.integer("views", c.views);
   c.repeats = args.integer("repeats", c.repeats);
@@ -241,8 +242,9 @@ void writePlots(std::vector<BenchmarkRecord> records, const std::vector<std::str
 
 void applyCineOverrides(const ArgParser& args, CineSuiteConfig& c) {
   if (auto size = args.value("size")) {
-    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
-      throw UsageError("--size expects WxH, e.g. 800x800, got '" + *size + "'");
+    const Size s = parseSize(*size, 8, 8192);
+    c.width = s.width;
+    c.height = s.height;
   }
   c.frames = args.integer("frames", c.frames);
   if (c.frames < 1) throw UsageError("--frames must be >= 1");
@@ -399,8 +401,9 @@ int runInterpolationBench(const ArgParser& args, bool json) {
   config.phantom = args.value("phantom", config.phantom);
   config.phases = args.integer("phases", config.phases);
   if (auto size = args.value("size")) {
-    if (std::sscanf(size->c_str(), "%dx%d", &config.width, &config.height) != 2)
-      throw UsageError("--size expects WxH, e.g. 300x300, got '" + *size + "'");
+    const Size s = parseSize(*size, 8, 8192);
+    config.width = s.width;
+    config.height = s.height;
   }
   config.picture = args.value("plot", "");
   if (!json)

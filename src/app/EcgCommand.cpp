@@ -12,6 +12,7 @@
 
 #include "ArgParser.h"
 #include "Command.h"
+#include "core/Median.h"
 #include "ecg/BeatDetector.h"
 #include "ecg/DetectionScore.h"
 #include "io/EcgRecordLoader.h"
@@ -57,13 +58,6 @@ RrStats rrStats(const std::vector<DetectedBeat>& beats) {
   return s;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
 void printBeat(const std::vector<DetectedBeat>& beats, std::size_t i, bool json) {
   const DetectedBeat& b = beats[i];
   const double rrMs = i > 0 ? (b.rTimeS - beats[i - 1].rTimeS) * 1000 : 0;
@@ -100,7 +94,7 @@ nlohmann::json summarise(const std::string& source, const std::string& detector,
       {"rr_cv", rr.cv},
       {"rr_min_ms", rr.minMs},
       {"rr_max_ms", rr.maxMs},
-      {"delay_median_ms", median(delays)},
+      {"delay_median_ms", delays.empty() ? 0.0 : median(delays)},
       {"delay_max_ms", delays.empty() ? 0.0 : *std::max_element(delays.begin(), delays.end())}};
   if (!truth.empty()) {
     const DetectionScore s = DetectionScore::compare(truth, times, 0.15, -1e300, scoreToS);

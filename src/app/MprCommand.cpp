@@ -10,6 +10,7 @@
 
 #include "ArgParser.h"
 #include "Command.h"
+#include "SizeOption.h"
 #include "NanOption.h"
 #include "core/Reslicer.h"
 #include "core/RgbaImage.h"
@@ -73,18 +74,10 @@ std::vector<double> numberList(const std::string& text, std::size_t count, const
   return values;
 }
 
-void parseSize(const std::string& text, int& width, int& height) {
-  char x = 0, rest = 0;
-  std::istringstream in(text);
-  if (!(in >> width >> x >> height) || x != 'x' || (in >> rest) || width <= 0 || height <= 0 ||
-      width > 16384 || height > 16384)
-    throw UsageError("bad --size '" + text + "' (expected WxH, e.g. 512x512)");
-}
-
 ReslicePlane planeFrom(const ArgParser& p, const VolumeGeometry& g) {
   const std::string name = p.value("plane", "axial");
-  int width = 512, height = 512;
-  parseSize(p.value("size", "512x512"), width, height);
+  const Size size = parseSize(p.value("size", "512x512"), 1, 16384);
+  const int width = size.width, height = size.height;
   const double spacing = p.number("spacing", std::min({g.spacing[0], g.spacing[1], g.spacing[2]}));
   if (!(spacing > 0)) throw UsageError("--spacing must be positive");
   Vec3 centre = g.voxelToWorld(

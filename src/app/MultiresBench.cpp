@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "SizeOption.h"
 #include "bench/MultiresBenchmark.h"
 
 namespace cardio {
@@ -18,9 +19,9 @@ int runMultiresBench(const ArgParser& args, bool json) {
   if (auto phantom = args.value("phantom"))
     config.input = "phantom:" + *phantom + (phantom->empty() ? "" : ",") + "phases=1";
   if (auto size = args.value("size")) {
-    if (std::sscanf(size->c_str(), "%dx%d", &config.width, &config.height) != 2 ||
-        config.width < 8 || config.height < 8 || config.width > 8192 || config.height > 8192)
-      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
+    const Size s = parseSize(*size, 8, 8192);
+    config.width = s.width;
+    config.height = s.height;
   }
   config.repeats = args.integer("repeats", config.repeats);
   config.mapper = args.value("mappers", config.mapper);

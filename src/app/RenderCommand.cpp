@@ -10,6 +10,7 @@
 #include "ArgParser.h"
 #include "NanOption.h"
 #include "Command.h"
+#include "SizeOption.h"
 #include "io/ImageFile.h"
 #include "io/SeriesLoader.h"
 #include "core/StereoComposer.h"
@@ -123,22 +124,6 @@ std::vector<std::string> writeStereo(const RenderResult& result, const std::stri
   return {out};
 }
 
-void parseSize(const std::string& text, int& width, int& height) {
-  const auto x = text.find('x');
-  std::size_t usedW = 0, usedH = 0;
-  try {
-    if (x != std::string::npos) {
-      width = std::stoi(text.substr(0, x), &usedW);
-      height = std::stoi(text.substr(x + 1), &usedH);
-    }
-  } catch (const std::exception&) {
-    usedW = 0;
-  }
-  if (x == std::string::npos || usedW != x || usedH != text.size() - x - 1 || width <= 0 ||
-      height <= 0 || width > 16384 || height > 16384)
-    throw UsageError("bad --size '" + text + "' (expected WxH, e.g. 400x400)");
-}
-
 int runRender(const std::vector<std::string>& args) {
   const ArgParser p(args,
                     {"out",
@@ -178,7 +163,9 @@ int runRender(const std::vector<std::string>& args) {
     throw UsageError("unknown --mapper '" + request.mapper + "' (known:" + known + ")");
   }
   request.step = p.number("step", request.step);
-  parseSize(p.value("size", "400x400"), request.width, request.height);
+  const Size size = parseSize(p.value("size", "400x400"), 1, 16384);
+  request.width = size.width;
+  request.height = size.height;
   if (const auto view = p.value("view")) request.view = ViewSpec::parse(*view);
   request.blend = parseBlendMode(p.value("blend", "composite"));
   request.repeats = p.integer("repeats", 1);

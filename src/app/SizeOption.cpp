@@ -6,14 +6,15 @@
 
 namespace cardio {
 
-Size parseSize(const std::string& text) {
+Size parseSize(const std::string& text, int minSide, int maxSide) {
   std::istringstream in(text);
   Size s{0, 0};
   char x = 0;
   std::string rest;
-  if (!(in >> s.width >> x >> s.height) || x != 'x' || (in >> rest) || s.width < 16 ||
-      s.height < 16 || s.width > 8192 || s.height > 8192)
-    throw UsageError("option --size expects WxH between 16 and 8192, got '" + text + "'");
+  if (!(in >> s.width >> x >> s.height) || x != 'x' || (in >> rest) || s.width < minSide ||
+      s.height < minSide || s.width > maxSide || s.height > maxSide)
+    throw UsageError("option --size expects WxH between " + std::to_string(minSide) + " and " +
+                     std::to_string(maxSide) + ", got '" + text + "'");
   return s;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The --size WxH option of view and gate.
+// The --size WxH option of every command that takes one.
 #include <string>
 
 namespace cardio {
@@ -8,7 +8,7 @@ struct Size {
   int width, height;
 };
 
-// Throws UsageError unless `text` is WxH with both between 16 and 8192.
-Size parseSize(const std::string& text);
+// Throws UsageError unless `text` is WxH with both sides between minSide and maxSide.
+Size parseSize(const std::string& text, int minSide = 16, int maxSide = 8192);
 
 }  // namespace cardio

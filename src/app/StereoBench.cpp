@@ -8,15 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "SizeOption.h"
 #include "bench/StereoBenchmark.h"
 
 namespace cardio {
 
 int runStereoBench(const ArgParser& args, bool json) {
   StereoSuiteConfig c;
-  if (auto size = args.value("size"))
-    if (std::sscanf(size->c_str(), "%dx%d", &c.width, &c.height) != 2)
-      throw UsageError("--size expects WxH, e.g. 400x400, got '" + *size + "'");
+  if (auto size = args.value("size")) {
+    const Size s = parseSize(*size, 8, 8192);
+    c.width = s.width;
+    c.height = s.height;
+  }
   c.repeats = args.integer("repeats", c.repeats);
   try {
     c.stereo.preset = parseStereoPreset(args.value("stereo-preset", "physical"));

@@ -15,6 +15,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include "core/Median.h"
 #include "core/ImageError.h"
 #include "core/RayCamera.h"
 #include "core/TransferFunction.h"
@@ -84,12 +85,6 @@ void writePicture(const std::vector<RgbaImage>& panels, const std::vector<std::u
               edge ? yellow[ch] : std::min(1.0f, 4.0f * std::abs(p[ch] - uniform.pixel(x, y)[ch]));
       }
   writeImage(out, path);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // HWRC's median frame time for each setting (none: uniform), measured in one window with one
