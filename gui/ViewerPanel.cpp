@@ -118,7 +118,8 @@ void ViewerPanel::drawStereo(StereoDisplay& stereo) {
 
 void ViewerPanel::draw(CineClock& clock, CardiacScene& scene, StereoDisplay& stereo,
                        double framesPerSecond, CineClock::Clock::time_point now) {
-  ImGui::SetNextWindowPos(ImVec2(12, 12), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(home_[0], home_[1]), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(startCollapsed_, ImGuiCond_FirstUseEver);
   ImGui::Begin("cardio4d", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
 
   const std::size_t k = clock.phaseIndex(now);

@@ -23,6 +23,11 @@ class ViewerPanel {
   // clock and the scene.
   void draw(CineClock& clock, CardiacScene& scene, StereoDisplay& stereo, double framesPerSecond,
             CineClock::Clock::time_point now);
+  // Where the panel first opens (window pixels), and whether collapsed (the workstation's
+  // multi-view layouts open it collapsed in the 3D view's corner).
+  void setHome(float x, float y, bool collapsed) {
+    home_[0] = x, home_[1] = y, startCollapsed_ = collapsed;
+  }
 
  private:
   // The renderer combo (hwrc, vtk-gpu, softrc), why HWRC is not available, SOFTRC's notes.
@@ -37,6 +42,8 @@ class ViewerPanel {
   // focal distance (docs/STEREO.md).
   void drawStereo(StereoDisplay& stereo);
 
+  float home_[2] = {12.0f, 12.0f};
+  bool startCollapsed_ = false;
   std::vector<std::string> presetNames_;
   int preset_ = 0;
   bool multires_ = false;

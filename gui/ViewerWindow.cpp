@@ -20,6 +20,9 @@
 #include <iostream>
 #include <thread>
 
+#include "PlaneOutlines.h"
+#include "ScriptPlayer.h"
+#include "StateJson.h"
 #include "ecg/LiveGating.h"
 #include "render/CardiacScene.h"
 #include "render/GatedDisplay.h"
@@ -57,12 +60,22 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
       screenshot_(options.screenshot),
       gating_(options.gating),
       clock_(phasePercents(scene), 60000.0 / scene.rrIntervalMs(), CineClock::Clock::now()),
-      camera_(scene.renderer()) {
+      camera_(scene.renderer()),
+      layout_(scene, options.layout),
+      screenshotAtEnd_(options.screenshotAtEnd),
+      stateJson_(options.stateJson) {
   openWindow(options);
   bridgeVtk();
   stereoDisplay_ = std::make_unique<StereoDisplay>(renderWindow_, scene_.renderer(), stereo_);
   if (options.stereo != StereoMode::QuadBuffer || stereo_) stereoDisplay_->setMode(options.stereo);
   initImGui();
+  outlines_ = std::make_unique<PlaneOutlines>(scene_.renderer(), layout_.views());
+  placePanels(options);
+  if (options.script)
+    script_ = std::make_unique<ScriptPlayer>(
+        *options.script, window_,
+        ScriptPlayer::Callbacks{onMouseButton, onCursor, onScroll, onKey,
+                                [this](const std::string& file) { scriptScreenshot_ = file; }});
   if (gating_) {
     gatedDisplay_ = std::make_unique<GatedDisplay>(scene_, *gating_);
     gatedDisplay_->calibrate(renderWindow_);
@@ -73,6 +86,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
 }
 
 ViewerWindow::~ViewerWindow() {
+  outlines_.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -160,6 +174,7 @@ ViewerWindow& ViewerWindow::of(GLFWwindow* window) {
 void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
   if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
   ViewerWindow& self = of(window);
+  if (self.layout_.key(key)) return;
   const auto now = CineClock::Clock::now();
   switch (key) {
     case GLFW_KEY_SPACE:
@@ -195,9 +210,14 @@ void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int
   ViewerWindow& self = of(window);
   if (action == GLFW_RELEASE) {
     self.camera_.end();
+    self.layout_.mouseUp(button, self.cursorX_, self.cursorY_);
     return;
   }
   if (ImGui::GetIO().WantCaptureMouse) return;
+  // The MPR views (and a double click anywhere) first; the camera in the 3D view.
+  if (self.layout_.mouseDown(button, mods, self.cursorX_, self.cursorY_) ||
+      !self.layout_.in3d(self.cursorX_, self.cursorY_))
+    return;
   using Drag = CameraControl::Drag;
   Drag drag = Drag::none;
   if (button == GLFW_MOUSE_BUTTON_LEFT)
@@ -215,15 +235,20 @@ void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {
   ViewerWindow& self = of(window);
   self.cursorX_ = x;
   self.cursorY_ = y;
+  self.layout_.mouseMove(x, y);
   if (!self.camera_.dragging()) return;
-  int width = 0, height = 0;
-  glfwGetWindowSize(window, &width, &height);
-  self.camera_.moveTo(x, y, height);
+  self.camera_.moveTo(x, y, static_cast<int>(self.layout_.height3d()));
 }
 
 void ViewerWindow::onScroll(GLFWwindow* window, double, double dy) {
   if (ImGui::GetIO().WantCaptureMouse) return;
-  of(window).camera_.wheel(dy);
+  ViewerWindow& self = of(window);
+  const int mods = glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                           glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS
+                       ? GLFW_MOD_CONTROL
+                       : 0;
+  if (self.layout_.scroll(self.cursorX_, self.cursorY_, dy, mods)) return;
+  if (self.layout_.in3d(self.cursorX_, self.cursorY_)) self.camera_.wheel(dy);
 }
 
 void ViewerWindow::reportHeartFootprint() {
@@ -247,11 +272,13 @@ void ViewerWindow::reportHeartFootprint() {
   // The background: a vertical gradient from Background (bottom) to Background2 (top).
   const double* bottom = renderer->GetBackground();
   const double* top = renderer->GetGradientBackground() ? renderer->GetBackground2() : bottom;
+  const int* viewport = renderer->GetOrigin();  // the gradient spans the 3D view's viewport
+  const int viewportHeight = renderer->GetSize()[1];
   const int width = x1 - x0 + 1;
   const vtkIdType count = pixels->GetNumberOfTuples();
   vtkIdType drawn = 0;
   for (vtkIdType p = 0; p < count; ++p) {
-    const double f = (y0 + static_cast<int>(p / width) + 0.5) / size[1];
+    const double f = (y0 + static_cast<int>(p / width) + 0.5 - viewport[1]) / viewportHeight;
     for (int ch = 0; ch < 3; ++ch)
       if (std::abs(pixels->GetValue(3 * p + ch) -
                    255.0 * (bottom[ch] + f * (top[ch] - bottom[ch]))) > 3.0) {
@@ -266,9 +293,12 @@ void ViewerWindow::reportHeartFootprint() {
 void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (script_) script_->feedImGui(ImGui::GetIO());
   ImGui::NewFrame();
+  layout_.draw();
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
   panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
+  mprPanel_.draw(layout_, *outlines_);
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -312,19 +342,43 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
     scene_.showCardiacTime(clock_.cardiacFraction(now));
   else
     scene_.showPhase(clock_.phaseIndex(now));
+  renderViews();
+  reportFallback(scene_.fallBackOnFrameError());
+  if (last && layout_.show3d()) reportHeartFootprint();
+  const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
+  if (gating_) gating_->poll(nowS);  // paused: the strip chart goes on
+  drawOverlay(now, nowS);
+  saveScreenshots(last);
+  glfwSwapBuffers(window_);
+  if (gating_) reportGating(last);
+}
+
+void ViewerWindow::renderViews() {
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   const int* size = renderWindow_->GetSize();
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
-  stereoDisplay_->render();
-  reportFallback(scene_.fallBackOnFrameError());
-  if (last) reportHeartFootprint();
-  const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
-  if (gating_) gating_->poll(nowS);  // paused: the strip chart goes on
-  drawOverlay(now, nowS);
+  layout_.setWholeWindow3d(stereoDisplay_->mode() != StereoMode::Off);
+  layout_.arrange(width, height);
+  layout_.update({scene_.cardiacTime(), scene_.temporalInterpolation(), scene_.shownPhase()});
+  outlines_->update();
+  if (layout_.show3d()) stereoDisplay_->render();
+}
+
+void ViewerWindow::saveScreenshots(bool last) {
+  if (!scriptScreenshot_.empty()) saveScreenshot(scriptScreenshot_);
+  scriptScreenshot_.clear();
   if (last && !screenshot_.empty()) saveScreenshot(screenshot_);
-  glfwSwapBuffers(window_);
-  if (gating_) reportGating(last);
+  if (last && !screenshotAtEnd_.empty()) saveScreenshot(screenshotAtEnd_);
+}
+
+void ViewerWindow::placePanels(const ViewerWindowOptions& options) {
+  // Multi-view layouts: both panels collapsed in the 3D view's top corners, the views free.
+  layout_.arrange(options.width, options.height);
+  const bool views = options.layout != "single";
+  const float left = views ? layout_.rect3dMin().x : 0, top = views ? layout_.rect3dMin().y : 0;
+  panel_.setHome(left + 12, top + 12, views);
+  mprPanel_.setHome(left + 12, top + 40, true);
 }
 
 void ViewerWindow::drawGatedFrame(bool last) {
@@ -336,17 +390,13 @@ void ViewerWindow::drawGatedFrame(bool last) {
   clock_ = CineClock(phasePercents(scene_), 60 / rrS,
                      now - std::chrono::duration_cast<CineClock::Clock::duration>(
                                std::chrono::duration<double>(frame.shown.fraction * rrS)));
-  int width = 0, height = 0;
-  glfwGetFramebufferSize(window_, &width, &height);
-  const int* size = renderWindow_->GetSize();
-  if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
-  stereoDisplay_->render();
+  renderViews();
   renderWindow_->WaitForCompletion();  // glFinish: the render time, not the time to queue it
   const double renderedS = EcgSource::nowS();
   reportFallback(scene_.fallBackOnFrameError());
-  if (last) reportHeartFootprint();
+  if (last && layout_.show3d()) reportHeartFootprint();
   drawOverlay(now, startS);
-  if (last && !screenshot_.empty()) saveScreenshot(screenshot_);
+  saveScreenshots(last);
   glfwSwapBuffers(window_);
   renderWindow_->WaitForCompletion();  // on screen (as far as the GL can tell)
   gatedDisplay_->end(frame, renderedS, EcgSource::nowS());
@@ -384,6 +434,8 @@ int ViewerWindow::run() {
     if (exitAfterFrames_ > 0 && frame >= exitAfterFrames_) break;
     glfwPollEvents();
     const auto now = CineClock::Clock::now();
+    if (script_) script_->step(now);
+    const bool scriptDone = script_ && script_->done();
     const bool timeUp = exitAfterSeconds_ > 0 &&
                         std::chrono::duration<double>(now - begin).count() >= exitAfterSeconds_;
     const double seconds = std::chrono::duration<double>(now - last).count();
@@ -391,9 +443,10 @@ int ViewerWindow::run() {
     // Exponential smoothing over roughly the last ten frames.
     smoothedFrameSeconds_ =
         smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
-    drawFrame(now, timeUp || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
-    if (timeUp) break;
+    drawFrame(now, timeUp || scriptDone || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
+    if (timeUp || scriptDone) break;
   }
+  if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
   return 0;
 }
 

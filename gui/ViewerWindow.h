@@ -3,7 +3,8 @@
 // into it through vtkGenericOpenGLRenderWindow, the ImGui panel is drawn on top, and the
 // phantom beats on a CineClock. Mouse and keys go to ImGui first, then to the camera; 'm'
 // cycles the scene's renderer (hwrc -> vtk-gpu -> softrc), 'i' switches temporal
-// interpolation (the continuous cardiac time instead of the phase index).
+// interpolation (the continuous cardiac time instead of the phase index). The window holds the
+// workstation Layout: the three linked MPR views and the 3D view (docs/WORKSTATION.md).
 #include <vtkSmartPointer.h>
 
 #include <memory>
@@ -12,6 +13,8 @@
 
 #include "CameraControl.h"
 #include "EcgPanel.h"
+#include "Layout.h"
+#include "MprPanel.h"
 #include "StereoDisplay.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
@@ -23,7 +26,10 @@ namespace cardio {
 
 class CardiacScene;
 class GatedDisplay;
+class InputScript;
 class LiveGating;
+class PlaneOutlines;
+class ScriptPlayer;
 
 struct ViewerWindowOptions {
   int width = 1200;
@@ -39,6 +45,10 @@ struct ViewerWindowOptions {
   // change between gated and free-running is printed on stdout ("gating: ..."), and a summary
   // line when the window closes.
   LiveGating* gating = nullptr;
+  std::string layout = "2x2";           // "2x2" | "1x3" | "single" (Layout)
+  const InputScript* script = nullptr;  // replayed (ScriptPlayer); the window closes at its end
+  std::string screenshotAtEnd;          // non-empty: the last frame to this PNG
+  std::string stateJson;                // non-empty: the state at exit to this JSON (StateJson.h)
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -62,6 +72,8 @@ class ViewerWindow {
   // returns the exit status. With exitAfterFrames its last frame is checked on stdout:
   // "view: the last frame drew K of the M pixels in the heart's footprint".
   int run();
+  // The views (the measurement tools hook in here: Layout::addTool).
+  Layout& layout() { return layout_; }
 
  private:
   static ViewerWindow& of(GLFWwindow* window);
@@ -73,6 +85,8 @@ class ViewerWindow {
   void openWindow(const ViewerWindowOptions& options);
   void bridgeVtk();
   void initImGui();
+  // The panels' first positions for the layout.
+  void placePanels(const ViewerWindowOptions& options);
   // `last`: report how much of the heart's screen footprint the volume covered.
   void drawFrame(CineClock::Clock::time_point now, bool last);
   // The gated frame: the scene at the cardiac time the gating gives for the frame's present
@@ -80,7 +94,12 @@ class ViewerWindow {
   // clock is set to match, so that the main panel shows the gated phase; paused, the cine clock
   // rules.
   void drawGatedFrame(bool last);
+  // The layout arranged for the window's size, the MPR views resliced where needed and the 3D
+  // view rendered into its viewport (nothing when no 3D view is shown).
+  void renderViews();
   void drawOverlay(CineClock::Clock::time_point now, double nowS);
+  // The script's, the last frame's (`last`) and --screenshot-at-end's screenshots of this frame.
+  void saveScreenshots(bool last);
   void reportGating(bool last);
   // The window's back buffer as drawn (scene and panels) to a PNG; std::runtime_error naming
   // the file when it cannot be written.
@@ -108,6 +127,12 @@ class ViewerWindow {
   std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported
+  Layout layout_;
+  MprPanel mprPanel_;
+  std::unique_ptr<PlaneOutlines> outlines_;
+  std::unique_ptr<ScriptPlayer> script_;
+  std::string scriptScreenshot_;  // asked for by the script this frame
+  std::string screenshotAtEnd_, stateJson_;
 };
 
 }  // namespace cardio

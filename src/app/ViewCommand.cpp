@@ -18,6 +18,7 @@
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
 #include "ViewerWindow.h"
+#include "core/InputScript.h"
 #endif
 
 namespace cardio {
@@ -28,7 +29,8 @@ constexpr const char* usage =
     "                     [--size WxH] [--mapper NAME] [--exit-after-frames N]\n"
     "                     [--nan replace|refuse] [--ecg SOURCE [--gating delayed|predictive]\n"
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
-    "                     [--screenshot FILE.png]\n"
+    "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
+    "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -51,10 +53,21 @@ constexpr const char* usage =
     "  --detector   R-peak detector: paper (default) or pan-tompkins\n"
     "  --exit-after-seconds S  close the window after S seconds\n"
     "  --screenshot FILE.png  with --exit-after-*: the last frame, panels included, to FILE\n"
+    "  --layout     the window's views: 2x2 (axial, coronal, sagittal, 3D; default), 1x3 (the\n"
+    "               three MPR views in a column beside a large 3D view) or single (3D only);\n"
+    "               a double click maximises a view (docs/WORKSTATION.md)\n"
+    "  --script FILE  replay recorded input (wait, move, click, double-click, drag, scroll,\n"
+    "               key, screenshot; docs/WORKSTATION.md); the window closes at its end\n"
+    "  --screenshot-at-end FILE.png  with --script or --exit-after-*: the last frame to FILE\n"
+    "  --state-json FILE  on closing: the layout, planes, window/level and HU probe as JSON\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
-    "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
-    "keys: space pause/resume, left/right step a phase when paused, m next mapper, q/Esc quit\n";
+    "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
+    "MPR views: left click moves the crosshair, drag a crosshair line to tilt the other planes,\n"
+    "right-drag window (horizontal) and level (vertical), wheel or PageUp/PageDown scroll the\n"
+    "slice, ctrl+wheel zoom; double click maximises/restores a view;\n"
+    "keys: space pause/resume, left/right step a phase when paused, r reset the obliques,\n"
+    "m next mapper, q/Esc quit\n";
 
 const std::set<std::string> kStereoModes{"quad", "anaglyph", "side-by-side", "interlaced", "off"};
 
@@ -103,7 +116,8 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
-                  "mapper", "nan", "ecg", "gating", "detector", "screenshot"},
+                  "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
+                  "screenshot-at-end", "state-json"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -139,12 +153,26 @@ int runView(const std::vector<std::string>& argv) {
   if (!window.screenshot.empty() && !args.has("exit-after-frames") &&
       !args.has("exit-after-seconds"))
     throw UsageError("--screenshot takes the last frame: give --exit-after-frames or -seconds");
+  window.layout = args.value("layout", "2x2");
+  if (window.layout != "2x2" && window.layout != "1x3" && window.layout != "single")
+    throw UsageError("unknown --layout '" + window.layout + "' (known: 2x2, 1x3, single)");
+  std::optional<InputScript> script;
+  if (args.has("script")) script = InputScript::load(*args.value("script"));  // file:line: why
+  window.script = script ? &*script : nullptr;
+  window.screenshotAtEnd = args.value("screenshot-at-end", "");
+  if (!window.screenshotAtEnd.empty() && !script && !args.has("exit-after-frames") &&
+      !args.has("exit-after-seconds"))
+    throw UsageError("--screenshot-at-end takes the last frame: give --script or --exit-after-*");
+  window.stateJson = args.value("state-json", "");
   if (args.has("exit-after-seconds")) {
     window.exitAfterSeconds = args.number("exit-after-seconds", 0);
     if (!(window.exitAfterSeconds > 0))
       throw UsageError("option --exit-after-seconds expects a positive number");
   }
+  if (args.has("headless") && (script || !window.stateJson.empty()))
+    throw UsageError("--script and --state-json drive the window: not with --headless");
 #else
+  if (args.has("script")) throw UsageError("--script needs the window, and this build has none");
   if (args.has("ecg")) throw UsageError("--ecg needs the window, and this build has none");
   if (!args.has("headless")) std::cerr << "view: built without the window: rendering headless\n";
 #endif

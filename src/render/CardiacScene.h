@@ -106,6 +106,8 @@ class CardiacScene {
   // takes it as uniforms, so moving the VOI while the heart beats costs nothing.
   void setMultiresolution(const std::optional<VoiStepPolicy>& policy);
   const std::optional<VoiStepPolicy>& multiresolution() const { return multires_; }
+  // The series shown (the MPR views reslice it at the cardiac time shown).
+  const PhaseSeries& series() const { return *series_; }
   // The series' geometry (the VOI presets are boxes of it).
   const VolumeGeometry& geometry() const { return series_->geometry(); }
   // Jittered ray starts (RENDERING.md, on by default) in all three renderers.

@@ -1,0 +1,14 @@
+#pragma once
+// `view --state-json FILE`: what the workstation shows when it closes, for tests and scripts:
+// the LayoutState, each MPR view's rectangle (window pixels) and plane (world LPS mm), and the
+// HU probe's last reading.
+#include <string>
+
+namespace cardio {
+
+class Layout;
+
+// Throws std::runtime_error naming the file when it cannot be written.
+void writeStateJson(const std::string& path, const Layout& layout);
+
+}  // namespace cardio
