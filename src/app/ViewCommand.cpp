@@ -129,21 +129,22 @@ int runView(const std::vector<std::string>& argv) {
   const std::string stereo = stereoOption(args);
   const SceneMapper mapper = parseMapper(args.value("mapper", "hwrc"));
   const NanPolicy nan = nanOption(args);
-  const std::optional<Size> size =
-      args.has("size") ? std::optional<Size>(parseSize(*args.value("size"))) : std::nullopt;
+  // A plain Size and a flag (GCC 12 misreads an optional<Size> here as maybe uninitialised).
+  const bool sized = args.has("size");
+  const Size size = sized ? parseSize(*args.value("size")) : Size{0, 0};
   HeadlessViewOptions headless;
   headless.outDir = args.value("out", headless.outDir);
   headless.frames = args.has("frames") ? positiveInteger(args, "frames", 1) : 0;
-  if (size) {
-    headless.width = size->width;
-    headless.height = size->height;
+  if (sized) {
+    headless.width = size.width;
+    headless.height = size.height;
   }
   // Every option is checked before the (possibly long) load.
 #ifdef CARDIO4D_HAVE_GUI
   ViewerWindowOptions window;
-  if (size) {
-    window.width = size->width;
-    window.height = size->height;
+  if (sized) {
+    window.width = size.width;
+    window.height = size.height;
   }
   window.title = "cardio4d view - " + input;
   window.stereo = parseStereoMode(stereo);
