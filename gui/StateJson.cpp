@@ -27,6 +27,7 @@ void writeStateJson(const std::string& path, const Layout& layout) {
   j["rotation"] = s.rotation;
   j["window"] = s.window;
   j["level"] = s.level;
+  j["slice_step_mm"] = layout.sliceStepMm();
   j["views"] = nlohmann::ordered_json::array();
   for (const MprViewState& vs : s.views) {
     const MprView& v = *layout.view(vs.name);

@@ -430,7 +430,8 @@ int ViewerWindow::run() {
   if (gating_) gating_->start();
   const auto begin = CineClock::Clock::now();
   auto last = begin;
-  for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {
+  int frame = 0;
+  for (; !glfwWindowShouldClose(window_); ++frame) {
     if (exitAfterFrames_ > 0 && frame >= exitAfterFrames_) break;
     glfwPollEvents();
     const auto now = CineClock::Clock::now();
@@ -444,8 +445,14 @@ int ViewerWindow::run() {
     smoothedFrameSeconds_ =
         smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
     drawFrame(now, timeUp || scriptDone || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
-    if (timeUp || scriptDone) break;
+    if (timeUp || scriptDone) {
+      ++frame;
+      break;
+    }
   }
+  // The frame rate the window reached, for scripts (the panel shows it smoothed).
+  const double seconds = std::chrono::duration<double>(CineClock::Clock::now() - begin).count();
+  std::cout << "view: " << frame << " frames in " << seconds << " s\n";
   if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
   return 0;
 }
