@@ -213,7 +213,7 @@ void MprView::drawOverlay(ImDrawList* drawList, const LinkedCrosshair& crosshair
     slab << "  " << slabModeName(mode_) << " " << std::setprecision(3) << slabMm_ << " mm";
     title += slab.str();
   }
-  shadowedText(drawList, ImVec2(min_.x + pad, max_.y - pad - lineH), colour_, title);
+  shadowedText(drawList, ImVec2(min_.x + pad, min_.y + pad), colour_, title);
   drawScaleBar(drawList);
   drawList->AddRect(min_, max_, colour_, 0, 0, 1.0f);
 }

@@ -37,7 +37,8 @@ void writeStateJson(const std::string& path, const Layout& layout) {
                           {"zoom", vs.zoom},
                           {"rect", {v.rectMin().x, v.rectMin().y, v.rectMax().x, v.rectMax().y}},
                           {"plane", planeJson(v.plane())},
-                          {"phase", v.shownPhase()}});
+                          {"phase", v.shownPhase()},
+                          {"reslice_ms", v.lastResliceMs()}});
   }
   const ProbeReading& p = layout.probe();
   j["probe"] = {{"valid", p.valid}, {"view", p.view},   {"hu", p.hu},      {"inside", p.inside},

@@ -445,14 +445,21 @@ int ViewerWindow::run() {
     smoothedFrameSeconds_ =
         smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
     drawFrame(now, timeUp || scriptDone || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
+    if (frame == 0) firstDrawn_ = CineClock::Clock::now();
     if (timeUp || scriptDone) {
       ++frame;
       break;
     }
   }
-  // The frame rate the window reached, for scripts (the panel shows it smoothed).
-  const double seconds = std::chrono::duration<double>(CineClock::Clock::now() - begin).count();
-  std::cout << "view: " << frame << " frames in " << seconds << " s\n";
+  // The frame rate the window reached, for scripts (the panel shows it smoothed); the first
+  // frame, which makes the phases resident, left out of the rate.
+  const auto end = CineClock::Clock::now();
+  std::cout << "view: " << frame << " frames in "
+            << std::chrono::duration<double>(end - begin).count() << " s";
+  if (frame > 2)
+    std::cout << ", " << (frame - 1) / std::chrono::duration<double>(end - firstDrawn_).count()
+              << " frames/s after the first";
+  std::cout << "\n";
   if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
   return 0;
 }

@@ -133,6 +133,7 @@ class ViewerWindow {
   std::unique_ptr<ScriptPlayer> script_;
   std::string scriptScreenshot_;  // asked for by the script this frame
   std::string screenshotAtEnd_, stateJson_;
+  CineClock::Clock::time_point firstDrawn_{};  // when the first frame was drawn
 };
 
 }  // namespace cardio
