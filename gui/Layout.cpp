@@ -19,6 +19,7 @@ namespace {
 
 constexpr double kHuPerPixel = 4.0;  // right-drag sensitivity of window and level
 constexpr double kPi = 3.14159265358979323846;
+constexpr float kStatusHeight = 20;  // the probe's status line under the views
 
 void checkLayout(const std::string& layout) {
   if (layout != "2x2" && layout != "1x3" && layout != "single")
@@ -108,7 +109,6 @@ void Layout::apply(const LayoutState& s) {
 void Layout::arrange(int width, int height) {
   width_ = std::max(width, 1);
   height_ = std::max(height, 1);
-  const float w = static_cast<float>(width_), h = static_cast<float>(height_);
   const ImVec2 none(0, 0);
   for (const auto& v : views_) v->setRect(none, none);
   rect3dMin_ = rect3dMax_ = none;
@@ -116,6 +116,10 @@ void Layout::arrange(int width, int height) {
                             : !maximised_.empty() ? maximised_
                             : layout_ == "single" ? "3d"
                                                   : "";
+  // The status line takes a strip at the bottom wherever an MPR view is shown.
+  statusLine_ = whole != "3d";
+  const float w = static_cast<float>(width_), windowH = static_cast<float>(height_);
+  const float h = std::max(1.0f, windowH - (statusLine_ ? kStatusHeight : 0));
   if (whole == "3d") {
     rect3dMax_ = ImVec2(w, h);
   } else if (!whole.empty()) {
@@ -135,8 +139,8 @@ void Layout::arrange(int width, int height) {
     rect3dMax_ = ImVec2(w, h);
   }
   if (show3d())  // VTK's viewport: normalised, y up
-    scene_.renderer()->SetViewport(rect3dMin_.x / w, 1 - rect3dMax_.y / h, rect3dMax_.x / w,
-                                   1 - rect3dMin_.y / h);
+    scene_.renderer()->SetViewport(rect3dMin_.x / w, 1 - rect3dMax_.y / windowH, rect3dMax_.x / w,
+                                   1 - rect3dMin_.y / windowH);
 }
 
 bool Layout::in3d(double x, double y) const {
@@ -311,6 +315,10 @@ void Layout::updateProbe(double x, double y) {
 }
 
 void Layout::drawStatus(ImDrawList* drawList) const {
+  const float top = static_cast<float>(height_) - kStatusHeight;
+  const ImVec2 min(0, top), max(static_cast<float>(width_), top + kStatusHeight);
+  // A strip of its own under the MPR views; over the 3D view alone, translucent.
+  if (statusLine_) drawList->AddRectFilled(min, max, IM_COL32(0, 0, 0, 255));
   if (!probe_.valid) return;
   std::ostringstream text;
   text.precision(1);
@@ -323,10 +331,7 @@ void Layout::drawStatus(ImDrawList* drawList) const {
        << ") mm, voxel (" << probe_.voxel[0] << ", " << probe_.voxel[1] << ", " << probe_.voxel[2]
        << "), phase " << probe_.phase + 1 << "/" << scene_.phaseCount() << "   W "
        << std::setprecision(0) << windowLevel_.window << " L " << windowLevel_.level;
-  const float h = ImGui::GetTextLineHeight() + 6;
-  const float top = static_cast<float>(height_) - h;
-  drawList->AddRectFilled(ImVec2(0, top), ImVec2(static_cast<float>(width_), top + h),
-                          IM_COL32(0, 0, 0, 170));
+  if (!statusLine_) drawList->AddRectFilled(min, max, IM_COL32(0, 0, 0, 170));
   drawList->AddText(ImVec2(6, top + 3), IM_COL32(230, 230, 230, 255), text.str().c_str());
 }
 

@@ -96,6 +96,7 @@ class Layout {
   std::string layout_;
   std::string maximised_;
   bool wholeWindow3d_ = false;
+  bool statusLine_ = false;  // a strip of its own at the bottom (else over the 3D view)
   LinkedCrosshair crosshair_;
   WindowLevel windowLevel_;
   std::vector<std::unique_ptr<MprView>> views_;

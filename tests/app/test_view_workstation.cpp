@@ -26,15 +26,15 @@ bool haveDisplay() {
   return display && *display;
 }
 
-// An 800x600 2x2 window: axial (0, 0)-(400, 300), coronal to its right, sagittal below, 3D
-// bottom right. The script starts by pausing the cine (SOFTRC then redraws the 3D view only
-// when the camera moves: a frame takes milliseconds).
-json runScript(const std::string& script, const TempDir& dir, const std::string& extra = "") {
+// An 800x600 2x2 window: the status line takes 20 px at the bottom; above it axial
+// (0, 0)-(400, 290), coronal to its right, sagittal below, 3D bottom right. The script starts by
+// pausing the cine (SOFTRC then redraws the 3D view only when the camera moves: fast frames).
+json runScript(const std::string& script, const TempDir& dir) {
   std::ofstream(dir.file("script.txt")) << "key space\n" << script;
   const CliRun run = cardio4d(
       "view 'phantom:size=48,phases=4' --size 800x600 --mapper softrc "
       "--script '" +
-          dir.file("script.txt") + "' --state-json '" + dir.file("state.json") + "' " + extra,
+          dir.file("script.txt") + "' --state-json '" + dir.file("state.json") + "'",
       dir);
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err.find("headless"), std::string::npos) << run.err;
@@ -71,15 +71,15 @@ TEST(ViewWorkstation, AClickInTheAxialViewMovesTheOtherPlanesToThatPoint) {
   TempDir dir;
   const json state = runScript("click 150 100\n", dir);
   const json& axial = viewOf(state, "axial");
-  ASSERT_EQ(axial["rect"], json({0, 0, 400, 300}));
+  ASSERT_EQ(axial["rect"], json({0, 0, 400, 290}));
   const json& plane = axial["plane"];
   EXPECT_EQ(plane["right"], json({1, 0, 0}));  // radiological: the patient's left on the right
   EXPECT_EQ(plane["up"], json({0, -1, 0}));    // anterior up
-  // The click is 50 px left of and 50 px above the view's centre (200, 150): 50 px towards the
-  // patient's right (-x) and 50 px anterior (-y), in mm at the image's spacing per screen pixel.
+  // The click is 50 px left of and 45 px above the view's centre (200, 145): 50 px towards the
+  // patient's right (-x) and 45 px anterior (-y), in mm at the image's spacing per screen pixel.
   const double mmPerPixel = plane["spacing"].get<double>() * plane["width"].get<double>() / 400;
   const json& c = plane["centre"];
-  const json expected = {c[0].get<double>() - 50 * mmPerPixel, c[1].get<double>() - 50 * mmPerPixel,
+  const json expected = {c[0].get<double>() - 50 * mmPerPixel, c[1].get<double>() - 45 * mmPerPixel,
                          c[2].get<double>()};
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(state["crosshair"][a], expected[a], 1e-9) << a;
   EXPECT_NEAR(offPlane(viewOf(state, "coronal")["plane"], expected), 0, 1e-9);
@@ -95,8 +95,8 @@ TEST(ViewWorkstation, DraggingTheSagittalLineAQuarterTurnTiltsTheSagittalPlane) 
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir;
   // The sagittal plane's line in the axial view is vertical through the crosshair at the view's
-  // centre (200, 150); from 90 px above it to 90 px right of it is a quarter turn clockwise.
-  const json state = runScript("drag 200 60 290 150 left 12\n", dir);
+  // centre (200, 145); from 90 px above it to 90 px right of it is a quarter turn clockwise.
+  const json state = runScript("drag 200 55 290 145 left 12\n", dir);
   const json& n = viewOf(state, "sagittal")["plane"]["normal"];
   // The sagittal normal +L turned -90 degrees about the axial normal -S: +P.
   EXPECT_NEAR(n[0].get<double>(), 0, 1e-9);
@@ -126,12 +126,12 @@ TEST(ViewWorkstation, ADoubleClickMaximisesAViewAndASecondRestoresIt) {
   TempDir dir;
   const json state = runScript("double-click 600 150\n", dir);
   EXPECT_EQ(state["maximised"], "coronal");
-  EXPECT_EQ(viewOf(state, "coronal")["rect"], json({0, 0, 800, 600}));
+  EXPECT_EQ(viewOf(state, "coronal")["rect"], json({0, 0, 800, 580}));
   EXPECT_EQ(viewOf(state, "axial")["rect"], json({0, 0, 0, 0}));
   TempDir again;
   const json restored = runScript("double-click 600 450\nwait 500\ndouble-click 400 300\n", again);
   EXPECT_EQ(restored["maximised"], "");
-  EXPECT_EQ(viewOf(restored, "coronal")["rect"], json({400, 0, 800, 300}));
+  EXPECT_EQ(viewOf(restored, "coronal")["rect"], json({400, 0, 800, 290}));
 }
 
 TEST(ViewWorkstation, TheWheelScrollsTheSliceByTheVoxelSpacing) {

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The workstation screenshots in docs/images/, each taken by replaying a script of
+# docs/workstation/ (view --script ... --screenshot-at-end). Needs a display: run under xvfb-run,
+#   xvfb-run -a -s "-screen 0 1280x1024x24" scripts/workstation-screenshots.sh [BUILD] [SAMPLES]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+bin=${1:-$here/build}/src/app/cardio4d
+samples=${2:-$here/.cache/samples}
+shot() {  # INPUT LAYOUT SCRIPT PNG
+  "$bin" view "$1" --size 960x720 --layout "$2" --script "$here/docs/workstation/$3" \
+    --screenshot-at-end "$here/docs/images/$4"
+}
+shot phantom: 2x2 phantom-2x2.txt workstation-2x2-phantom.png
+shot phantom: 1x3 phantom-1x3.txt workstation-1x3-phantom.png
+shot "$samples/cranium/cranium.mhd" 2x2 head-2x2.txt workstation-2x2-head.png
