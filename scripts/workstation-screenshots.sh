@@ -6,10 +6,10 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$here/build}/src/app/cardio4d
 samples=${2:-$here/.cache/samples}
-shot() {  # INPUT LAYOUT SCRIPT PNG
-  "$bin" view "$1" --size 960x720 --layout "$2" --script "$here/docs/workstation/$3" \
-    --screenshot-at-end "$here/docs/images/$4"
+shot() {  # INPUT SIZE LAYOUT SCRIPT PNG
+  "$bin" view "$1" --size "$2" --layout "$3" --script "$here/docs/workstation/$4" \
+    --screenshot-at-end "$here/docs/images/$5"
 }
-shot phantom: 2x2 phantom-2x2.txt workstation-2x2-phantom.png
-shot phantom: 1x3 phantom-1x3.txt workstation-1x3-phantom.png
-shot "$samples/cranium/cranium.mhd" 2x2 head-2x2.txt workstation-2x2-head.png
+shot phantom: 900x675 2x2 phantom-2x2.txt workstation-2x2-phantom.png
+shot phantom: 800x600 1x3 phantom-1x3.txt workstation-1x3-phantom.png
+shot "$samples/cranium/cranium.mhd" 900x675 2x2 head-2x2.txt workstation-2x2-head.png
