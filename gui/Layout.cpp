@@ -154,14 +154,17 @@ MprView* Layout::viewAt(double x, double y) const {
 }
 
 int Layout::update(const CineTime& time) {
+  const auto start = std::chrono::steady_clock::now();
   int resliced = 0;
   for (const auto& v : views_)
     resliced += v->update(crosshair_, scene_.series(), fovCentre_, fovMm_, time) ? 1 : 0;
   if (resliced && cursorX_ >= 0) updateProbe(cursorX_, cursorY_);
+  mprSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return resliced;
 }
 
 void Layout::draw() {
+  const auto start = std::chrono::steady_clock::now();
   ImDrawList* drawList = ImGui::GetBackgroundDrawList();
   for (const auto& v : views_) {
     if (v->rectMax().x <= v->rectMin().x) continue;
@@ -174,6 +177,8 @@ void Layout::draw() {
     drawList->PopClipRect();
   }
   drawStatus(drawList);
+  mprSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++mprFrames_;
 }
 
 bool Layout::doubleClick(int button, double x, double y) {

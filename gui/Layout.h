@@ -63,6 +63,9 @@ class Layout {
   // Smallest voxel spacing: one PageUp/PageDown or wheel step.
   double sliceStepMm() const { return sliceStep_; }
 
+  // Mean time per frame the MPR views took so far (reslicing, windowing, overlays), in ms.
+  double mprMsPerFrame() const { return mprFrames_ ? 1000 * mprSeconds_ / mprFrames_ : 0.0; }
+
   // Per frame, before the 3D render: the rectangles of a window of `width` x `height` pixels
   // and the 3D renderer's viewport.
   void arrange(int width, int height);
@@ -107,6 +110,8 @@ class Layout {
   int width_ = 1, height_ = 1;
   ImVec2 rect3dMin_{0, 0}, rect3dMax_{0, 0};
   ProbeReading probe_;
+  double mprSeconds_ = 0;
+  long mprFrames_ = 0;
   // The drag in progress.
   Drag drag_ = Drag::None;
   MprView* dragView_ = nullptr;

@@ -100,7 +100,10 @@ double MprView::pixelsPerMm() const {
 bool MprView::update(const LinkedCrosshair& crosshair, const PhaseSeries& series,
                      const Vec3& fovCentre, double fovMm, const CineTime& time) {
   const double rw = max_.x - min_.x, rh = max_.y - min_.y;
-  if (rw < 2 || rh < 2) return false;
+  if (rw < 2 || rh < 2) {  // hidden: the plane follows the crosshair (its lines, its outline)
+    plane_ = crosshair.plane(name_, fovCentre, plane_.spacingX(), plane_.width(), plane_.height());
+    return false;
+  }
   // At most maxSide_ image pixels along the longer side, stretched over the rectangle.
   const double f = std::min(1.0, maxSide_ / std::max(rw, rh));
   const int iw = std::max(1, static_cast<int>(std::lround(rw * f)));

@@ -28,6 +28,7 @@ void writeStateJson(const std::string& path, const Layout& layout) {
   j["window"] = s.window;
   j["level"] = s.level;
   j["slice_step_mm"] = layout.sliceStepMm();
+  j["mpr_ms_per_frame"] = layout.mprMsPerFrame();
   j["views"] = nlohmann::ordered_json::array();
   for (const MprViewState& vs : s.views) {
     const MprView& v = *layout.view(vs.name);
