@@ -4,7 +4,9 @@
 // phantom beats on a CineClock. Mouse and keys go to ImGui first, then to the camera; 'm'
 // cycles the scene's renderer (hwrc -> vtk-gpu -> softrc), 'i' switches temporal
 // interpolation (the continuous cardiac time instead of the phase index). The window holds the
-// workstation Layout: the three linked MPR views and the 3D view (docs/WORKSTATION.md).
+// workstation Layout: the three linked MPR views and the 3D view (docs/WORKSTATION.md), which
+// gets the mouse before the camera (the camera only in the 3D view); 'r' resets the oblique
+// planes, PageUp/PageDown scroll the MPR view under the cursor.
 #include <vtkSmartPointer.h>
 
 #include <memory>
