@@ -1,9 +1,10 @@
 // The workstation window under Xvfb, driven by `view --script` and read back through
 // `--state-json`: a click in the axial view moves the coronal and sagittal planes to the clicked
 // point (computed here from the click and the axial plane's geometry), dragging the sagittal
-// crosshair line a quarter turn tilts the sagittal plane by 90 degrees, a right-drag widens the
-// window and raises the level by the stated amounts, a double click maximises and restores, the
-// wheel scrolls by the voxel spacing, and a bad script is refused with its line number.
+// crosshair line a quarter turn tilts the sagittal plane by 90 degrees ('r' resets it), a
+// right-drag widens the window and raises the level by the stated amounts, a double click
+// maximises and restores, 1x3 and single place the views, the wheel scrolls by the voxel
+// spacing, and a bad script is refused with its line number.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,12 +30,13 @@ bool haveDisplay() {
 // An 800x600 2x2 window: the status line takes 20 px at the bottom; above it axial
 // (0, 0)-(400, 290), coronal to its right, sagittal below, 3D bottom right. The script starts by
 // pausing the cine (SOFTRC then redraws the 3D view only when the camera moves: fast frames).
-json runScript(const std::string& script, const TempDir& dir) {
+json runScript(const std::string& script, const TempDir& dir, const std::string& layout = "2x2") {
   std::ofstream(dir.file("script.txt")) << "key space\n" << script;
   const CliRun run = cardio4d(
       "view 'phantom:size=48,phases=4' --size 800x600 --mapper softrc "
-      "--script '" +
-          dir.file("script.txt") + "' --state-json '" + dir.file("state.json") + "'",
+      "--layout " +
+          layout + " --script '" + dir.file("script.txt") + "' --state-json '" +
+          dir.file("state.json") + "'",
       dir);
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err.find("headless"), std::string::npos) << run.err;
@@ -104,6 +106,11 @@ TEST(ViewWorkstation, DraggingTheSagittalLineAQuarterTurnTiltsTheSagittalPlane) 
   EXPECT_NEAR(n[2].get<double>(), 0, 1e-9);
   EXPECT_NEAR(dot(viewOf(state, "coronal")["plane"]["normal"], n), 0, 1e-9);
   EXPECT_EQ(viewOf(state, "axial")["plane"]["normal"], json({0, 0, -1}));
+  // 'r' puts the planes back on the axes.
+  TempDir other;
+  const json reset = runScript("drag 200 55 290 145 left 12\nkey r\n", other);
+  EXPECT_EQ(viewOf(reset, "sagittal")["plane"]["normal"], json({1, 0, 0}));
+  EXPECT_EQ(reset["rotation"], json({1, 0, 0, 0, 1, 0, 0, 0, 1}));
 }
 
 TEST(ViewWorkstation, ARightDragWidensTheWindowAndRaisesTheLevel) {
@@ -132,6 +139,21 @@ TEST(ViewWorkstation, ADoubleClickMaximisesAViewAndASecondRestoresIt) {
   const json restored = runScript("double-click 600 450\nwait 500\ndouble-click 400 300\n", again);
   EXPECT_EQ(restored["maximised"], "");
   EXPECT_EQ(viewOf(restored, "coronal")["rect"], json({400, 0, 800, 290}));
+}
+
+TEST(ViewWorkstation, OneByThreePutsTheMprViewsInAColumnAndSingleShowsThe3dViewAlone) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  TempDir dir;
+  // 580 px above the status line: three squares of 193 px, the last one down to the line.
+  const json column = runScript("", dir, "1x3");
+  EXPECT_EQ(column["layout"], "1x3");
+  EXPECT_EQ(viewOf(column, "axial")["rect"], json({0, 0, 193, 193}));
+  EXPECT_EQ(viewOf(column, "coronal")["rect"], json({0, 193, 193, 386}));
+  EXPECT_EQ(viewOf(column, "sagittal")["rect"], json({0, 386, 193, 580}));
+  TempDir other;
+  const json single = runScript("", other, "single");
+  for (const char* name : {"axial", "coronal", "sagittal"})
+    EXPECT_EQ(viewOf(single, name)["rect"], json({0, 0, 0, 0})) << name;
 }
 
 TEST(ViewWorkstation, TheWheelScrollsTheSliceByTheVoxelSpacing) {
