@@ -156,6 +156,7 @@ MprView* Layout::viewAt(double x, double y) const {
 int Layout::update(const CineTime& time) {
   const auto start = std::chrono::steady_clock::now();
   int resliced = 0;
+  time_ = time;
   for (const auto& v : views_)
     resliced += v->update(crosshair_, scene_.series(), fovCentre_, fovMm_, time) ? 1 : 0;
   if (resliced && cursorX_ >= 0) updateProbe(cursorX_, cursorY_);

@@ -73,6 +73,8 @@ class Layout {
   bool show3d() const { return rect3dMax_.x > rect3dMin_.x; }
   bool in3d(double x, double y) const;
   double height3d() const { return rect3dMax_.y - rect3dMin_.y; }
+  // The cardiac time the views were last resliced for (the 3D view's).
+  const CineTime& cineTime() const { return time_; }
   // Reslices what changed; returns how many views were resliced.
   int update(const CineTime& time);
   // Into ImGui's background draw list: the MPR images, overlays, tools and the status line.
@@ -110,6 +112,7 @@ class Layout {
   int width_ = 1, height_ = 1;
   ImVec2 rect3dMin_{0, 0}, rect3dMax_{0, 0};
   ProbeReading probe_;
+  CineTime time_;
   double mprSeconds_ = 0;
   long mprFrames_ = 0;
   // The drag in progress.

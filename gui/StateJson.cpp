@@ -27,6 +27,8 @@ void writeStateJson(const std::string& path, const Layout& layout) {
   j["rotation"] = s.rotation;
   j["window"] = s.window;
   j["level"] = s.level;
+  j["cardiac_time"] = layout.cineTime().fraction;  // of R-R, the 3D view's
+  j["temporal_interpolation"] = layout.cineTime().interpolate;
   j["slice_step_mm"] = layout.sliceStepMm();
   j["mpr_ms_per_frame"] = layout.mprMsPerFrame();
   j["views"] = nlohmann::ordered_json::array();

@@ -1,7 +1,8 @@
 #pragma once
 // `view --state-json FILE`: what the workstation shows when it closes, for tests and scripts:
 // the LayoutState, each MPR view's rectangle (window pixels) and plane (world LPS mm), and the
-// HU probe's last reading, the slice step and the MPR views' mean time per frame.
+// HU probe's last reading, the cardiac time shown, the slice step and the MPR views' mean time per
+// frame.
 #include <string>
 
 namespace cardio {

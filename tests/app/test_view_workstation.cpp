@@ -175,6 +175,34 @@ TEST(ViewWorkstation, TheWheelScrollsTheSliceByTheVoxelSpacing) {
   EXPECT_NEAR(offPlane(coronal, state["crosshair"]), 0, 1e-9);
 }
 
+// The phantom's 4 phases sit at 0, 25, 50 and 75 % of R-R.
+std::size_t nearestPhase(double fraction) {
+  return static_cast<std::size_t>(std::lround(fraction * 4)) % 4;
+}
+
+TEST(ViewWorkstation, TheCinePlaysTimeWhileThePlanesStayPut) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  TempDir dir;
+  const json start = runScript("", dir);  // paused at once
+  TempDir playing;
+  // Unpaused (the second space) for 0.3 s, then paused: the heart moved on (the time may have
+  // wrapped past R), the planes did not.
+  const json later = runScript("key space\nwait 300\nkey space\n", playing);
+  EXPECT_NE(later["cardiac_time"].get<double>(), start["cardiac_time"].get<double>());
+  EXPECT_TRUE(later["temporal_interpolation"].get<bool>());
+  for (const char* name : {"axial", "coronal", "sagittal"}) {
+    EXPECT_EQ(viewOf(later, name)["plane"], viewOf(start, name)["plane"]) << name;
+    EXPECT_EQ(viewOf(later, name)["phase"], nearestPhase(later["cardiac_time"])) << name;
+  }
+  // Paused, Right steps to the next phase: its own R-R position, shown by every view.
+  TempDir stepped;
+  const json next = runScript("key right\nkey right\n", stepped);
+  const double t = next["cardiac_time"].get<double>();
+  EXPECT_NEAR(t * 4, std::round(t * 4), 1e-9) << t;
+  for (const char* name : {"axial", "coronal", "sagittal"})
+    EXPECT_EQ(viewOf(next, name)["phase"], nearestPhase(t)) << name;
+}
+
 TEST(ViewWorkstation, ABadScriptIsRefusedWithItsLineNumber) {
   TempDir dir;
   std::ofstream(dir.file("bad.txt")) << "# demo\nclick 10 10\ndrag 1 2 3\n";
