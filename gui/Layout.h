@@ -42,6 +42,10 @@ class Layout {
   ~Layout();
 
   void addTool(MprTool* tool) { tools_.push_back(tool); }
+  // The views' GL textures freed, before the window's context goes.
+  void releaseTextures() {
+    for (const auto& v : views_) v->releaseTexture();
+  }
   LayoutState state() const;
   // Throws std::invalid_argument for an unknown layout, view, slab mode or a rotation that is not
   // one (the layout is unchanged then).

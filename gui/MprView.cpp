@@ -55,8 +55,12 @@ MprView::MprView(std::string name, ImU32 colour, int maxSide)
       maxSide_(maxSide),
       plane_(ReslicePlane::named(name_, {0, 0, 0}, 1.0, 1, 1)) {}
 
-MprView::~MprView() {
+MprView::~MprView() { releaseTexture(); }
+
+void MprView::releaseTexture() {
   if (texture_) glDeleteTextures(1, &texture_);
+  texture_ = 0;
+  textureStale_ = true;
 }
 
 void MprView::setSlab(double mm, SlabMode mode) {

@@ -65,6 +65,8 @@ class MprView {
   void imagePixel(ImVec2 screen, double& x, double& y) const;
 
   double lastResliceMs() const { return lastResliceMs_; }
+  // Frees the GL texture (while the window's context is current; the next draw makes a new one).
+  void releaseTexture();
 
  private:
   void upload(const WindowLevel& wl);

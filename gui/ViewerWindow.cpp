@@ -87,6 +87,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
 
 ViewerWindow::~ViewerWindow() {
   outlines_.reset();
+  layout_.releaseTextures();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
