@@ -23,6 +23,7 @@
 #include "PlaneOutlines.h"
 #include "ScriptPlayer.h"
 #include "StateJson.h"
+#include "StudyWorkspace.h"
 #include "ecg/LiveGating.h"
 #include "render/CardiacScene.h"
 #include "render/GatedDisplay.h"
@@ -71,6 +72,10 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
   initImGui();
   outlines_ = std::make_unique<PlaneOutlines>(scene_.renderer(), layout_.views());
   placePanels(options);
+  // Measurements and the workspace: restored now, saved as they change.
+  study_ = std::make_unique<StudyWorkspace>(scene_, layout_, options.study, options.workspace);
+  study_->setHome(options.width - 420.0f, 12, true);
+  study_->restore(clock_, CineClock::Clock::now());
   if (options.script)
     script_ = std::make_unique<ScriptPlayer>(
         *options.script, window_,
@@ -171,9 +176,10 @@ ViewerWindow& ViewerWindow::of(GLFWwindow* window) {
   return *static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
 }
 
-void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
+void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int mods) {
   if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
   ViewerWindow& self = of(window);
+  if (self.study_->key(key, mods)) return;  // undo/redo, delete, the measurement tools
   if (self.layout_.key(key)) return;
   const auto now = CineClock::Clock::now();
   switch (key) {
@@ -299,6 +305,7 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
   panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
   mprPanel_.draw(layout_, *outlines_);
+  study_->drawPanel();
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -361,6 +368,7 @@ void ViewerWindow::renderViews() {
   layout_.setWholeWindow3d(stereoDisplay_->mode() != StereoMode::Off);
   layout_.arrange(width, height);
   layout_.update({scene_.cardiacTime(), scene_.temporalInterpolation(), scene_.shownPhase()});
+  study_->frame(clock_, CineClock::Clock::now());  // ROI statistics of this frame, autosave
   outlines_->update();
   if (layout_.show3d()) stereoDisplay_->render();
 }
@@ -446,6 +454,7 @@ int ViewerWindow::run() {
     drawFrame(now, timeUp || scriptDone || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
     if (timeUp || scriptDone) break;
   }
+  study_->close(clock_, CineClock::Clock::now());
   if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
   return 0;
 }

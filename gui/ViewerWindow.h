@@ -30,6 +30,7 @@ class InputScript;
 class LiveGating;
 class PlaneOutlines;
 class ScriptPlayer;
+class StudyWorkspace;
 
 struct ViewerWindowOptions {
   int width = 1200;
@@ -49,6 +50,10 @@ struct ViewerWindowOptions {
   const InputScript* script = nullptr;  // replayed (ScriptPlayer); the window closes at its end
   std::string screenshotAtEnd;          // non-empty: the last frame to this PNG
   std::string stateJson;                // non-empty: the state at exit to this JSON (StateJson.h)
+  // The measurements and workspace (StudyWorkspace.h): the study's name (the input's absolute
+  // path or the phantom spec) and its workspace file ("": none, nothing restored or saved).
+  std::string study;
+  std::string workspace;
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -133,6 +138,7 @@ class ViewerWindow {
   std::unique_ptr<ScriptPlayer> script_;
   std::string scriptScreenshot_;  // asked for by the script this frame
   std::string screenshotAtEnd_, stateJson_;
+  std::unique_ptr<StudyWorkspace> study_;  // measurements and the workspace file
 };
 
 }  // namespace cardio

@@ -1,5 +1,6 @@
 // `cardio4d view [INPUT]`: the workstation window on a 4D series (the built-in phantom by
 // default), or a few phases rendered offscreen to PNG when there is no window to open.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "ecg/LiveGating.h"
 #include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
+#include "io/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
 #include "ViewerWindow.h"
@@ -31,6 +33,7 @@ constexpr const char* usage =
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
     "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
     "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
+    "                     [--workspace FILE]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -60,6 +63,8 @@ constexpr const char* usage =
     "               key, screenshot; docs/WORKSTATION.md); the window closes at its end\n"
     "  --screenshot-at-end FILE.png  with --script or --exit-after-*: the last frame to FILE\n"
     "  --state-json FILE  on closing: the layout, planes, window/level and HU probe as JSON\n"
+    "  --workspace FILE  the workspace to restore and save (default: the study's own,\n"
+    "               $XDG_STATE_HOME/cardio4d/workspaces/KEY.json; docs/MEASUREMENTS.md)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
@@ -100,6 +105,12 @@ GatingMode parseGating(const std::string& name) {
 }
 
 #ifdef CARDIO4D_HAVE_GUI
+// What a workspace belongs to: the phantom spec as given, else the input's absolute path.
+std::string studyName(const std::string& input) {
+  if (input.rfind("phantom:", 0) == 0) return input;
+  return std::filesystem::absolute(input).lexically_normal().string();
+}
+
 // Runs the window; false when none could be opened (the reason is on stderr).
 bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& status) {
   try {
@@ -117,7 +128,7 @@ int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
                   "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
-                  "screenshot-at-end", "state-json"},
+                  "screenshot-at-end", "state-json", "workspace"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -164,6 +175,10 @@ int runView(const std::vector<std::string>& argv) {
       !args.has("exit-after-seconds"))
     throw UsageError("--screenshot-at-end takes the last frame: give --script or --exit-after-*");
   window.stateJson = args.value("state-json", "");
+  // The workspace: --workspace FILE, else the study's own (docs/MEASUREMENTS.md).
+  window.study = studyName(input);
+  window.workspace = args.has("workspace") ? *args.value("workspace")
+                                           : WorkspaceFile::defaultPath(window.study).string();
   if (args.has("exit-after-seconds")) {
     window.exitAfterSeconds = args.number("exit-after-seconds", 0);
     if (!(window.exitAfterSeconds > 0))

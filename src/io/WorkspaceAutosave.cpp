@@ -32,8 +32,10 @@ void WorkspaceAutosave::markSaved(const Workspace& workspace) { lastOffered_ = w
 
 void WorkspaceAutosave::flush() {
   std::unique_lock<std::mutex> lock(mutex_);
+  urgent_ = true;
   wake_.notify_all();
   idle_.wait(lock, [this] { return !pending_ && !saving_; });
+  urgent_ = false;
 }
 
 std::size_t WorkspaceAutosave::saves() const {
@@ -52,8 +54,8 @@ void WorkspaceAutosave::run() {
   for (;;) {
     wake_.wait(lock, [this] { return pending_ || stop_; });
     if (!pending_) break;  // stopping with nothing left
-    // At most one save per interval; stopping saves at once.
-    wake_.wait_until(lock, lastSave + interval_, [this] { return stop_; });
+    // At most one save per interval; stopping or flushing saves at once.
+    wake_.wait_until(lock, lastSave + interval_, [this] { return stop_ || urgent_; });
     Workspace workspace = std::move(*pending_);
     pending_.reset();
     saving_ = true;

@@ -32,7 +32,8 @@ class WorkspaceAutosave {
   void offer(const Workspace& workspace);
   // What is on disk already (a restored workspace): not saved again until it changes.
   void markSaved(const Workspace& workspace);
-  // Blocks until nothing is pending (saved, or its save failed).
+  // Saves what is pending now (not waiting for the interval) and blocks until it is saved or
+  // its save failed.
   void flush();
 
   const std::filesystem::path& file() const { return file_; }
@@ -48,7 +49,7 @@ class WorkspaceAutosave {
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
   std::optional<Workspace> pending_;
-  bool saving_ = false, stop_ = false;
+  bool saving_ = false, stop_ = false, urgent_ = false;  // urgent_: flush() is waiting
   std::size_t saves_ = 0;
   std::string lastError_, reported_;
   std::thread thread_;

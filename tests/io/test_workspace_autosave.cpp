@@ -37,7 +37,8 @@ TEST(WorkspaceAutosave, TheNewestWorkspaceIsSavedAtMostOncePerInterval) {
                          std::chrono::duration<double>(interval);
   EXPECT_EQ(WorkspaceFile::load(file), at(199));
   EXPECT_GE(autosave.saves(), 1u);
-  EXPECT_LE(autosave.saves(), static_cast<std::size_t>(elapsed) + 1);
+  // One at once, then at most one per interval, and the flush at once.
+  EXPECT_LE(autosave.saves(), static_cast<std::size_t>(elapsed) + 2);
   const std::size_t before = autosave.saves();
   autosave.offer(at(199));  // the same again
   autosave.flush();
