@@ -26,8 +26,9 @@ struct CliRun {
 
 inline CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command =
-      std::string("'") + CARDIO4D_BINARY + "' " + arguments + " > '" + out + "' 2> '" + err + "'";
+  // The test's own XDG state folder: `view` keeps its workspaces there, not in the user's.
+  const std::string command = "XDG_STATE_HOME='" + dir.file("state") + "' '" + CARDIO4D_BINARY +
+                              "' " + arguments + " > '" + out + "' 2> '" + err + "'";
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
