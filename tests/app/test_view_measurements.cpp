@@ -6,10 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/HeartPhantom.h"
+#include "core/Reslicer.h"
+#include "core/RoiStatistics.h"
 #include "io/WorkspaceFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
@@ -101,6 +105,65 @@ TEST(ViewMeasurements, ADistanceMadeByScriptComesBackAfterReopening) {
       << reopened.out;
   EXPECT_EQ(distanceLine(reopened.out), distanceLine(made.out));
   EXPECT_EQ(WorkspaceFile::load(copy).measurements, ws.measurements);  // bit-exact
+}
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+ReslicePlane planeOf(const nlohmann::json& view) {
+  const auto& p = view["plane"];
+  return ReslicePlane(p["centre"].get<Vec3>(), p["right"].get<Vec3>(), p["up"].get<Vec3>(),
+                      p["spacing"], p["spacing"], p["width"], p["height"]);
+}
+
+// The ROI statistics the window listed on closing, and how many pixels they took.
+struct Listed {
+  double mean = 0, sd = 0;
+  std::size_t pixels = 0;
+};
+
+Listed listedRoi(const std::string& out) {
+  Listed l;
+  const std::size_t at = out.find(" mean ");
+  EXPECT_NE(at, std::string::npos) << out;
+  if (at == std::string::npos) return l;
+  std::sscanf(out.c_str() + at, " mean %lf sd %lf min %*f max %*f HU over %zu pixels", &l.mean,
+              &l.sd, &l.pixels);
+  return l;
+}
+
+TEST(ViewMeasurements, RoiStatisticsFollowThePhaseShown) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (xvfb-run)";
+  TempDir dir("measure");
+  // Pause the cine, draw an all-phases ellipse in the axial view; reopen, step to the next phase.
+  write(dir.file("draw.txt"), "wait 200\nkey space\nkey e\ndrag 200 150 240 175\nwait 300\n");
+  write(dir.file("step.txt"), "wait 200\nkey right\nwait 300\n");
+  const std::string view = std::string("view ") + kStudy + kWindow + " --workspace '" +
+                           dir.file("ws.json") + "' --state-json '" + dir.file("state.json") +
+                           "' --script '";
+  const PhaseSeries series = HeartPhantom(PhantomOptions::parse(kStudy)).generate();
+  std::vector<Listed> seen;
+  for (const char* script : {"draw.txt", "step.txt"}) {
+    const CliRun run = cardio4d(view + dir.file(script) + "'", dir);
+    ASSERT_EQ(run.status, 0) << run.err;
+    // Recomputed here from the phantom at the cardiac time the window was paused at, on the
+    // axial plane it showed.
+    const Workspace ws = WorkspaceFile::load(dir.file("ws.json"));
+    ASSERT_EQ(ws.measurements.size(), 1u);
+    ASSERT_FALSE(ws.playing);
+    const ReslicePlane plane = planeOf(readJson(dir.file("state.json"))["views"][0]);
+    const RoiStatistics expected =
+        roiStatistics(ws.measurements[0], plane, Reslicer().reslice(series, ws.cardiacTime, plane));
+    const Listed listed = listedRoi(run.out);
+    EXPECT_EQ(listed.pixels, expected.pixels);
+    EXPECT_NEAR(listed.mean, expected.meanHu, 1e-5 * std::abs(expected.meanHu));  // 6 digits
+    EXPECT_NEAR(listed.sd, expected.sdHu, 1e-5 * expected.sdHu);
+    seen.push_back(listed);
+  }
+  EXPECT_EQ(seen[0].pixels, seen[1].pixels);              // the same ROI...
+  EXPECT_GT(std::abs(seen[0].mean - seen[1].mean), 5.0);  // ...over a heart that has moved
 }
 
 TEST(ViewMeasurements, ATruncatedWorkspaceIsReportedAndCopiedAsideUntouched) {
