@@ -74,7 +74,10 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
   placePanels(options);
   // Measurements and the workspace: restored now, saved as they change.
   study_ = std::make_unique<StudyWorkspace>(scene_, layout_, options.study, options.workspace);
-  study_->setHome(options.width - 420.0f, 12, true);
+  // Its panel below the other two, collapsed in the 3D view's corner (placePanels).
+  const bool views = options.layout != "single";
+  study_->setHome((views ? layout_.rect3dMin().x : 0) + 12,
+                  (views ? layout_.rect3dMin().y : 0) + 68, true);
   study_->restore(clock_, CineClock::Clock::now());
   if (options.script)
     script_ = std::make_unique<ScriptPlayer>(

@@ -1,8 +1,9 @@
-// The workstation's measurements and workspace end to end (Xvfb): a distance measurement made
-// by a --script drag in the axial view lands on the world points that the view's documented
-// pixel mapping gives for the drag's ends, is saved in the study's workspace under the test's
-// XDG_STATE_HOME, and comes back bit-exactly when the window is reopened with --workspace; a
-// truncated workspace is reported, copied aside byte-identical before anything is saved over it.
+// The workstation's measurements and workspace end to end (Xvfb): measurements made by --script
+// in the axial view (a distance dragged; an angle, a polygon and a point clicked) land on the
+// world points that the view's documented pixel mapping gives for the script's coordinates, are
+// saved in the study's workspace under the test's XDG_STATE_HOME and come back bit-exactly when
+// the window is reopened with --workspace; ROI statistics follow the phase shown; a truncated
+// workspace is reported and copied aside byte-identical before anything is saved over it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kStudy = "phantom:size=48,phases=2";
-constexpr const char* kWindow = " --size 800x600";
+// SOFTRC redraws the 3D view only when something changed: with the cine paused the scripted
+// frames cost little on llvmpipe (HWRC draws every frame).
+constexpr const char* kWindow = " --size 800x600 --mapper softrc";
 
 bool haveDisplay() {
   const char* display = std::getenv("DISPLAY");
@@ -58,10 +61,16 @@ std::string distanceLine(const std::string& out) {
   return at == std::string::npos ? "" : out.substr(at, out.find('\n', at) - at);
 }
 
-TEST(ViewMeasurements, ADistanceMadeByScriptComesBackAfterReopening) {
+TEST(ViewMeasurements, MeasurementsMadeByScriptComeBackAfterReopening) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (xvfb-run)";
   TempDir dir("measure");
-  write(dir.file("distance.txt"), "wait 200\nkey d\ndrag 200 200 350 260\nwait 600\n");
+  // A distance, an angle (three clicks), a polygon (four vertices, closed on the first) and a
+  // point, all in the axial view (0..400 x 0..300).
+  write(dir.file("distance.txt"),
+        "wait 200\nkey space\nkey d\ndrag 200 200 350 260\n"
+        "key a\nclick 100 100\nclick 150 100\nclick 150 150\n"
+        "key p\nclick 60 160\nclick 120 160\nclick 120 220\nclick 60 220\nclick 60 160\n"
+        "key t\nclick 300 80\nwait 600\n");
   const CliRun made =
       cardio4d(std::string("view ") + kStudy + kWindow + " --script '" + dir.file("distance.txt") +
                    "' --state-json '" + dir.file("state.json") + "'",
@@ -72,7 +81,7 @@ TEST(ViewMeasurements, ADistanceMadeByScriptComesBackAfterReopening) {
   const fs::path saved = dir.path() / "state" / "cardio4d" / "workspaces" / file;
   ASSERT_TRUE(fs::exists(saved)) << made.out << made.err;
   const Workspace ws = WorkspaceFile::load(saved);
-  ASSERT_EQ(ws.measurements.size(), 1u);
+  ASSERT_EQ(ws.measurements.size(), 4u);
   const Measurement& m = ws.measurements[0];
   EXPECT_EQ(m.kind, MeasurementKind::Distance);
   EXPECT_EQ(m.view, "axial");
@@ -87,6 +96,20 @@ TEST(ViewMeasurements, ADistanceMadeByScriptComesBackAfterReopening) {
     EXPECT_NEAR(m.points[0][c], a[c], 1e-4);
     EXPECT_NEAR(m.points[1][c], b[c], 1e-4);
   }
+  // The others against the same mapping: a right angle, a square of 60 pixels, the point.
+  const Measurement& angle = ws.measurements[1];
+  ASSERT_EQ(angle.kind, MeasurementKind::Angle);
+  EXPECT_NEAR(angleDegrees(angle), 90, 1e-4);
+  EXPECT_NEAR(angle.points[1][0], worldAt(axial, 150, 100)[0], 1e-4);
+  const Measurement& square = ws.measurements[2];
+  ASSERT_EQ(square.kind, MeasurementKind::Polygon);
+  ASSERT_EQ(square.points.size(), 4u);
+  const double side = worldAt(axial, 120, 160)[0] - worldAt(axial, 60, 160)[0];
+  EXPECT_NEAR(roiAreaMm2(square), side * side, 1e-3);
+  const Measurement& point = ws.measurements[3];
+  ASSERT_EQ(point.kind, MeasurementKind::Point);
+  EXPECT_EQ(point.text, "note");
+  EXPECT_NEAR(point.points[0][1], worldAt(axial, 300, 80)[1], 1e-4);
   const std::string line = distanceLine(made.out);
   ASSERT_FALSE(line.empty()) << made.out;
   const double listed = std::stod(line.substr(std::string("measurement: #1 distance ").size()));
@@ -100,7 +123,7 @@ TEST(ViewMeasurements, ADistanceMadeByScriptComesBackAfterReopening) {
                                        " --exit-after-frames 3 --workspace '" + copy.string() + "'",
                                    dir);
   ASSERT_EQ(reopened.status, 0) << reopened.err;
-  EXPECT_NE(reopened.out.find("workspace: restored " + copy.string() + " (1 measurements)"),
+  EXPECT_NE(reopened.out.find("workspace: restored " + copy.string() + " (4 measurements)"),
             std::string::npos)
       << reopened.out;
   EXPECT_EQ(distanceLine(reopened.out), distanceLine(made.out));
