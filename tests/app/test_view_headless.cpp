@@ -33,8 +33,10 @@ ViewRun view(const std::string& args, const std::string& env = "") {
   const fs::path dir =
       fs::temp_directory_path() / ("cardio4d-view-run-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string command = env + " " + CARDIO4D_BINARY + " view " + args + " >" +
-                              (dir / "out").string() + " 2>" + (dir / "err").string();
+  // Its own XDG state folder too: the window keeps its workspaces there, not in the user's.
+  const std::string command = "XDG_STATE_HOME='" + (dir / "state").string() + "' " + env + " " +
+                              CARDIO4D_BINARY + " view " + args + " >" + (dir / "out").string() +
+                              " 2>" + (dir / "err").string();
   const int raw = std::system(command.c_str());
   ViewRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out"), slurp(dir / "err")};
   fs::remove_all(dir);
