@@ -124,7 +124,8 @@ std::string MeasurementPanel::label(const Measurement& m) const {
     case MeasurementKind::Polygon: {
       const RoiStatistics* s = m.id ? statistics(m.id) : nullptr;
       if (!s || !s->pixels) return format("%.1f mm\xc2\xb2", roiAreaMm2(m));
-      return format("mean %.1f \xc2\xb1 %.1f HU, %.1f mm\xc2\xb2", s->meanHu, s->sdHu, s->areaMm2);
+      return format("mean %.1f \xc2\xb1 %.1f HU, %.1f mm\xc2\xb2", s->meanHu, s->sdHu,
+                    roiAreaMm2(m));
     }
   }
   return "";
@@ -210,8 +211,25 @@ void MeasurementPanel::draw() {
   ImGui::BeginDisabled(!set_.find(tool_.selected()));
   if (ImGui::Button("delete")) set_.remove(tool_.selected());
   ImGui::EndDisabled();
+  drawSelected();
   drawList();
   ImGui::End();
+}
+
+void MeasurementPanel::drawSelected() {
+  const Measurement* selected = set_.find(tool_.selected());
+  if (!selected) return;
+  if (editing_ != selected->id) {  // a new selection: edit its text
+    editing_ = selected->id;
+    std::strncpy(edit_, selected->text.c_str(), sizeof edit_ - 1);
+  }
+  ImGui::InputText("text of the selected", edit_, sizeof edit_);
+  ImGui::SameLine();
+  if (ImGui::Button("set") && selected->text != edit_) {
+    Measurement changed = *selected;
+    changed.text = edit_;
+    set_.update(changed);  // one undo step
+  }
 }
 
 void MeasurementPanel::drawList() {

@@ -1,7 +1,8 @@
 #pragma once
 // The measurements' ImGui panel (docs/MEASUREMENTS.md): the tool (none, distance, angle,
 // ellipse, polygon, point with its text), whether a new measurement belongs to the phase shown
-// or to all phases, and the list with each one's value; select, delete, undo, redo. ROI
+// or to all phases, and the list with each one's value; select, edit the selected one's text,
+// delete, undo, redo. ROI
 // statistics follow the timeline: each frame they are taken from the HU image its view shows
 // now (the phase or cardiac time shown, its slab); when that view's plane does not hold the ROI
 // (scrolled or tilted away), or the ROI belongs to another phase than the one shown, from a thin
@@ -33,7 +34,8 @@ class MeasurementPanel {
   bool key(int key, int mods);
 
   // The value shown on the views and in the list: "23.4 mm", "47.1°", "mean 412.3 ± 15.1 HU,
-  // 78.5 mm²" (area only until the statistics are known), the point's text.
+  // 78.5 mm²" (the ROI's own area, roiAreaMm2; area only until the statistics are known), the
+  // point's text.
   std::string label(const Measurement& m) const;
   // The ROI statistics shown for measurement `id`, nullptr when none (not an ROI, no image yet).
   const RoiStatistics* statistics(int id) const;
@@ -49,6 +51,7 @@ class MeasurementPanel {
   };
   void updateRoi(const Measurement& m, const Layout& layout, const PhaseSeries& series);
   void drawList();
+  void drawSelected();  // the selected one's text, editable
 
   MeasurementSet& set_;
   MeasurementTool& tool_;
@@ -56,6 +59,8 @@ class MeasurementPanel {
   float home_[2] = {12, 68};
   bool startCollapsed_ = true;
   char text_[128] = "note";
+  int editing_ = 0;  // the measurement whose text edit_ holds
+  char edit_[128] = "";
 };
 
 }  // namespace cardio
