@@ -16,35 +16,10 @@
 namespace cardio {
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
   char text[128];
   std::snprintf(text, sizeof text, pattern, a, b, c);
   return text;
-}
-
-// A thin plane through the ROI, square, covering it, at `spacing` mm.
-ReslicePlane planeThrough(const Measurement& roi, double spacing) {
-  const Vec3 n = roiNormal(roi);
-  Vec3 centre = roi.points[0];
-  if (roi.kind == MeasurementKind::Polygon) {
-    centre = {0, 0, 0};
-    for (const Vec3& p : roi.points)
-      for (int i = 0; i < 3; ++i) centre[i] += p[i] / roi.points.size();
-  }
-  Vec3 right = sub(roi.points[1], roi.points[0]);
-  const double along = dot(right, n);
-  for (int i = 0; i < 3; ++i) right[i] -= along * n[i];
-  double radius = 0;
-  for (const Vec3& p : roi.points)
-    radius = std::max(radius, std::sqrt(dot(sub(p, centre), sub(p, centre))));
-  const int side = std::min(2047, 2 * static_cast<int>(std::ceil(radius / spacing)) + 3);
-  return ReslicePlane(centre, right, cross(n, right), spacing, spacing, side, side);
 }
 
 const char* kindName(MeasurementKind kind) {
@@ -100,7 +75,7 @@ void MeasurementPanel::updateRoi(const Measurement& m, const Layout& layout,
   }
   if (!e.fromView && e.revision == set_.revision() && e.phase == phase) return;
   const Vec3& s = series.geometry().spacing;
-  const ReslicePlane plane = planeThrough(m, std::min({s[0], s[1], s[2]}));
+  const ReslicePlane plane = roiPlane(m, std::min({s[0], s[1], s[2]}));
   e.stats = roiStatistics(m, plane, Reslicer().reslice(series.phase(phase).volume, plane));
   e.phase = phase;
   e.fromView = false;

@@ -132,4 +132,30 @@ RoiStatistics roiStatistics(const Measurement& roi, const ReslicePlane& plane,
                                               : polygonStatistics(roi, plane, hu);
 }
 
+ReslicePlane roiPlane(const Measurement& roi, double spacingMm) {
+  if (!isRoi(roi.kind))
+    throw std::invalid_argument("a plane through a " + measurementKindName(roi.kind) +
+                                " measurement");
+  validateMeasurement(roi);
+  if (!(spacingMm > 0)) throw std::invalid_argument("ROI plane: the spacing must be positive");
+  const Vec3 n = roiNormal(roi);
+  Vec3 centre = roi.points[0];
+  if (roi.kind == MeasurementKind::Polygon) {
+    centre = {0, 0, 0};
+    for (const Vec3& p : roi.points)
+      for (int i = 0; i < 3; ++i) centre[i] += p[i] / roi.points.size();
+  }
+  Vec3 right = sub(roi.points[1], roi.points[0]);
+  const double along = dot(right, n);
+  for (int i = 0; i < 3; ++i) right[i] -= along * n[i];
+  double radius = 0;
+  for (const Vec3& p : roi.points)
+    radius = std::max(radius, std::sqrt(dot(sub(p, centre), sub(p, centre))));
+  // Odd, so the centre is a pixel centre; two pixels of margin past the farthest point.
+  const int side = 2 * static_cast<int>(std::ceil(radius / spacingMm)) + 5;
+  const Vec3 up{n[1] * right[2] - n[2] * right[1], n[2] * right[0] - n[0] * right[2],
+                n[0] * right[1] - n[1] * right[0]};
+  return ReslicePlane(centre, right, up, spacingMm, spacingMm, side, side);
+}
+
 }  // namespace cardio

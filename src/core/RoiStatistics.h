@@ -32,4 +32,10 @@ struct RoiStatistics {
 RoiStatistics roiStatistics(const Measurement& roi, const ReslicePlane& plane,
                             const SliceImage& hu);
 
+// A square plane through the ROI that covers it, at `spacingMm` (for statistics when no view
+// shows the ROI's plane): centred on the ellipse's centre or the polygon's vertex mean, `right`
+// along the first semi-axis or the first edge, normal the ROI's. Throws std::invalid_argument
+// for an invalid ROI or a spacing that is not positive.
+ReslicePlane roiPlane(const Measurement& roi, double spacingMm);
+
 }  // namespace cardio

@@ -181,6 +181,53 @@ TEST(RoiStatistics, RefusesWhatIsNotAnRoiInThePlane) {
                std::invalid_argument);
 }
 
+TEST(RoiStatistics, APlaneOfItsOwnHoldsAndCoversAnObliqueRoi) {
+  // An ellipse and a polygon in a plane tilted about two axes, off the volume's voxel centres.
+  const Volume v = patternVolume();
+  const Vec3 u{std::cos(0.5), std::sin(0.5) * std::cos(0.8), std::sin(0.5) * std::sin(0.8)};
+  const Vec3 w{0, -std::sin(0.8), std::cos(0.8)};  // orthogonal to u
+  const Vec3 c{1.3, -0.7, 8.9};
+  auto at = [&](double a, double b) {
+    return Vec3{c[0] + a * u[0] + b * w[0], c[1] + a * u[1] + b * w[1], c[2] + a * u[2] + b * w[2]};
+  };
+  Measurement e;
+  e.kind = MeasurementKind::Ellipse;
+  e.points = {c, at(6.1, 0), at(0, 3.4)};
+  Measurement p;
+  p.kind = MeasurementKind::Polygon;
+  p.points = {at(-5, -3), at(6, -2), at(1, 1), at(4, 5), at(-4, 4)};
+  const double s = 0.4, d = s * std::sqrt(2.0);
+  for (const Measurement& roi : {e, p}) {
+    const ReslicePlane plane = roiPlane(roi, s);
+    const SliceImage hu = Reslicer().reslice(v, plane);
+    const RoiStatistics stats = roiStatistics(roi, plane, hu);  // in its plane: no throw
+    for (const Vec3& q : roi.points) {                          // every point well inside the image
+      const Vec3 r{q[0] - plane.centre()[0], q[1] - plane.centre()[1], q[2] - plane.centre()[2]};
+      const double x =
+          (r[0] * plane.right()[0] + r[1] * plane.right()[1] + r[2] * plane.right()[2]);
+      const double y = (r[0] * plane.up()[0] + r[1] * plane.up()[1] + r[2] * plane.up()[2]);
+      EXPECT_LT(std::abs(x), (plane.width() - 1) / 2.0 * s);
+      EXPECT_LT(std::abs(y), (plane.height() - 1) / 2.0 * s);
+    }
+    // All inside the volume here, so the count follows the area within the stated bound
+    // (perimeter bounded by the sum of the edges, or by pi sqrt(2 (a² + b²)) for the ellipse).
+    double perimeter = kPi * std::sqrt(2 * (6.1 * 6.1 + 3.4 * 3.4));
+    if (roi.kind == MeasurementKind::Polygon) {
+      perimeter = 0;
+      for (std::size_t i = 0; i < roi.points.size(); ++i) {
+        const Vec3& a = roi.points[i];
+        const Vec3& b = roi.points[(i + 1) % roi.points.size()];
+        perimeter += std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+      }
+    }
+    EXPECT_LE(std::abs(stats.areaMm2 - roiAreaMm2(roi)), 2 * perimeter * d + kPi * d * d);
+    EXPECT_GT(stats.pixels, 0u);
+    EXPECT_GE(stats.minHu, -900);
+    EXPECT_LE(stats.maxHu, 1500);
+  }
+  EXPECT_THROW(roiPlane(e, 0), std::invalid_argument);
+}
+
 TEST(RoiStatistics, PhantomBloodPoolIsTheBloodHu) {
   // Without noise the LV cavity is pure blood: a small ROI deep inside it reads exactly the
   // phantom's left-heart blood HU with no spread, on a trilinear axial plane.
