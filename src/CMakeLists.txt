@@ -13,7 +13,7 @@ file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(cardio_io STATIC ${IO_SOURCES})
 target_link_libraries(cardio_io PUBLIC cardio_core cardio_ecg
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage OpenEXR::OpenEXR ZLIB::ZLIB
-  ${DICOM_LIBRARIES} gdcmCommon)
+  ${DICOM_LIBRARIES} gdcmCommon PkgConfig::FFMPEG)
 target_include_directories(cardio_io PRIVATE ${DICOM_INCLUDE_DIRS} ${GDCM_INCLUDE_DIRS})
 # Where PresetLibrary finds data/presets unless CARDIO4D_DATA_DIR is set at run time.
 target_compile_definitions(cardio_io PRIVATE CARDIO4D_DATA_DIR="${CARDIO4D_DATA_DIR}")

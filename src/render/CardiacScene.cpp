@@ -413,7 +413,7 @@ void CardiacScene::updateSoftrc() {
   softImage_->Modified();
 }
 
-void CardiacScene::resetCamera() {
+void CardiacScene::resetCamera(const ViewSpec& view) {
   // The shared cardiac overview (LAO 30, caudal 20: CameraSetup's default), framed on the
   // heart's box instead of the whole field of view.
   VolumeGeometry heart;
@@ -422,7 +422,6 @@ void CardiacScene::resetCamera() {
     heart.origin[a] = heartBounds_[2 * a];
     heart.spacing[a] = std::max(heartBounds_[2 * a + 1] - heartBounds_[2 * a], 1e-3);
   }
-  ViewSpec view;
   setupCamera(renderer_->GetActiveCamera(), heart, view);
   double bounds[6];
   volume_->GetBounds(bounds);

@@ -17,6 +17,7 @@
 #include "core/VoiStepPolicy.h"
 #include "core/TransferFunction.h"
 #include "io/PresetLibrary.h"
+#include "render/CameraSetup.h"
 
 class vtkActor2D;
 class vtkCallbackCommand;
@@ -116,8 +117,8 @@ class CardiacScene {
   void setSampleStep(double voxels);
   double sampleStep() const;
   // The default view: the heart from left anterior oblique 30, caudal 20 (CameraSetup),
-  // filling most of the viewport.
-  void resetCamera();
+  // filling most of the viewport; another `view` turns and zooms it the same way about the heart.
+  void resetCamera(const ViewSpec& view = ViewSpec());
 
   // World box (xmin, xmax, ymin, ymax, zmin, zmax) the default view frames: the bulk of the
   // contrast-filled blood pool over the beat (all but 6 % at each end along each axis), or
