@@ -9,10 +9,7 @@
 #include "ArgParser.h"
 #include "Command.h"
 #include "NanOption.h"
-#include "bench/BenchmarkPlot.h"
-#include "core/ChamberSeedFinder.h"
-#include "core/PeriodicFit.h"
-#include "core/VentricularFunction.h"
+#include "ChamberAnalysis.h"
 #include "io/SeriesLoader.h"
 
 namespace cardio {
@@ -42,34 +39,6 @@ Vec3 parseSeed(const std::string& text) {
   return p;
 }
 
-void writePlot(const ChamberFunction& f, const std::string& chamber, const std::string& path) {
-  std::vector<double> t;
-  for (double p : f.phasePercent) t.push_back(p / 100);
-  PlotSeries phases{"phase volumes", f.phasePercent, f.volumesMl};
-  // ED and ES as vertical marks from zero up to their volumes (a line needs two points).
-  const double edAt = f.phasePercent[f.phaseEd], esAt = f.phasePercent[f.phaseEs];
-  PlotSeries ed{"ED", {edAt, edAt}, {0, f.edvMl}};
-  PlotSeries es{"ES", {esAt, esAt}, {0, f.esvMl}};
-  std::vector<PlotSeries> series{phases};
-  if (f.fitHarmonics > 0) {
-    const PeriodicFit fit(t, f.volumesMl);
-    PlotSeries curve{"periodic fit", {}, {}};
-    for (int k = 0; k <= 200; ++k) {
-      curve.x.push_back(k / 2.0);
-      curve.y.push_back(fit(k / 200.0));
-    }
-    series.push_back(curve);
-  }
-  series.push_back(ed);
-  series.push_back(es);
-  PlotSpec spec;
-  spec.title = chamber + " volume over R-R";
-  spec.xLabel = "R-R interval (%)";
-  spec.yLabel = "volume (ml)";
-  spec.logX = spec.logY = false;
-  writeBenchmarkPlot(series, spec, path);
-}
-
 int runFunction(const std::vector<std::string>& argv) {
   const ArgParser args(argv, {"chamber", "seed", "papillary", "plot", "nan"}, {"json"});
   if (args.helpRequested()) {
@@ -90,21 +59,15 @@ int runFunction(const std::vector<std::string>& argv) {
 
   const PhaseSeries series = loadSeries(input, nanOption(args));
   const bool automatic = !seed;
-  if (automatic) {
-    seed = ChamberSeedFinder(series.phase(0).volume).seed(chamber);
-    if (!seed)
-      throw std::invalid_argument(
-          "no " + chamber + " chamber found in " + input +
-          ": no contrast-filled blood pool of at least 8 mm radius clear of the volume's edge" +
-          (chamber == "rv" ? " right of and anterior to the LV" : "") + " (give --seed x,y,z)");
-  }
+  if (automatic) seed = findChamberSeed(series, chamber, input);
   BloodPoolOptions options;
   options.papillaryInPool = papillary == "in";
   const auto start = std::chrono::steady_clock::now();
   const ChamberFunction f = VentricularFunction::measure(series, *seed, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (const auto plot = args.value("plot")) writePlot(f, chamber == "lv" ? "LV" : "RV", *plot);
+  if (const auto plot = args.value("plot"))
+    writeFunctionPlot(f, chamber == "lv" ? "LV" : "RV", *plot);
 
   if (args.has("json")) {
     const nlohmann::json j = {{"input", input},
