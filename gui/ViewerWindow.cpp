@@ -270,6 +270,7 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
   panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
+  exportPanel_.draw(clock_, scene_, now);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -318,6 +319,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   if (size[0] != width || size[1] != height) renderWindow_->SetSize(width, height);
   stereoDisplay_->render();
   reportFallback(scene_.fallBackOnFrameError());
+  exportPanel_.afterSceneRender(scene_);  // the 3D view, before the panels cover it
   if (last) reportHeartFootprint();
   const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
   if (gating_) gating_->poll(nowS);  // paused: the strip chart goes on
@@ -344,6 +346,7 @@ void ViewerWindow::drawGatedFrame(bool last) {
   renderWindow_->WaitForCompletion();  // glFinish: the render time, not the time to queue it
   const double renderedS = EcgSource::nowS();
   reportFallback(scene_.fallBackOnFrameError());
+  exportPanel_.afterSceneRender(scene_);
   if (last) reportHeartFootprint();
   drawOverlay(now, startS);
   if (last && !screenshot_.empty()) saveScreenshot(screenshot_);

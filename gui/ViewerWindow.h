@@ -12,6 +12,7 @@
 
 #include "CameraControl.h"
 #include "EcgPanel.h"
+#include "ExportPanel.h"
 #include "StereoDisplay.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
@@ -105,6 +106,7 @@ class ViewerWindow {
   CineClock clock_;
   CameraControl camera_;
   ViewerPanel panel_;
+  ExportPanel exportPanel_;  // screenshots and movies (its frames ride on the main loop)
   std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported

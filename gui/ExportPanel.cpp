@@ -1,0 +1,237 @@
+#include "ExportPanel.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <vtkCamera.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <vector>
+
+#include "io/ImageFile.h"
+#include "render/CardiacScene.h"
+
+namespace cardio {
+namespace {
+
+// The window's back buffer (framebuffer 0, where VTK blitted and ImGui draws) in a rectangle,
+// as 8-bit RGB read into an RgbaImage (row 0 at the bottom, as GL reads). GL entry points come
+// from GLFW's loader, as the window's own screenshot does.
+RgbaImage readBackBuffer(int x, int y, int width, int height) {
+  using BindFramebuffer = void (*)(unsigned, unsigned);
+  using ReadPixels = void (*)(int, int, int, int, unsigned, unsigned, void*);
+  using ReadBuffer = void (*)(unsigned);
+  using PixelStore = void (*)(unsigned, int);
+  const auto bind = reinterpret_cast<BindFramebuffer>(glfwGetProcAddress("glBindFramebuffer"));
+  const auto read = reinterpret_cast<ReadPixels>(glfwGetProcAddress("glReadPixels"));
+  const auto buffer = reinterpret_cast<ReadBuffer>(glfwGetProcAddress("glReadBuffer"));
+  const auto store = reinterpret_cast<PixelStore>(glfwGetProcAddress("glPixelStorei"));
+  constexpr unsigned kReadFramebuffer = 0x8CA8, kBack = 0x0405, kRgb = 0x1907,
+                     kUnsignedByte = 0x1401, kPackAlignment = 0x0D05;
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(3) * width * height);
+  bind(kReadFramebuffer, 0);
+  buffer(kBack);
+  store(kPackAlignment, 1);
+  read(x, y, width, height, kRgb, kUnsignedByte, rgb.data());
+  RgbaImage image(width, height);
+  for (std::size_t p = 0; p < image.pixelCount(); ++p) {
+    for (int ch = 0; ch < 3; ++ch) image.rgba()[4 * p + ch] = rgb[3 * p + ch] / 255.0f;
+    image.rgba()[4 * p + 3] = 1.0f;
+  }
+  return image;
+}
+
+struct Rect {
+  int x, y, width, height;
+};
+
+// The 3D view's pixels in the window: its renderer's viewport.
+Rect viewRect(CardiacScene& scene) {
+  vtkRenderer* renderer = scene.renderer();
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  const double* v = renderer->GetViewport();
+  const int x0 = static_cast<int>(std::lround(v[0] * size[0]));
+  const int y0 = static_cast<int>(std::lround(v[1] * size[1]));
+  const int x1 = static_cast<int>(std::lround(v[2] * size[0]));
+  const int y1 = static_cast<int>(std::lround(v[3] * size[1]));
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// The whole window, panels included, read while ImGui renders: a callback at the end of the
+// foreground draw list runs after every panel is drawn. Its outcome is shown on the next frame.
+struct WindowShot {
+  std::string path, outcome;
+  bool failed = false;
+};
+
+void onWholeWindow(const ImDrawList*, const ImDrawCmd* command) {
+  auto* shot = static_cast<WindowShot*>(command->UserCallbackData);
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(glfwGetCurrentContext(), &width, &height);
+  try {
+    writeImage(readBackBuffer(0, 0, width, height), shot->path);
+    shot->outcome = "window saved to " + shot->path + " (PNG)";
+    shot->failed = false;
+  } catch (const std::exception& e) {
+    shot->outcome = e.what();
+    shot->failed = true;
+  }
+}
+
+WindowShot windowShot;
+
+}  // namespace
+
+ExportPanel::ExportPanel() = default;
+ExportPanel::~ExportPanel() = default;
+
+void ExportPanel::draw(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now) {
+  // Top right, clear of the main panel on the left.
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 10, 10), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
+  ImGui::Begin("export");
+  if (!windowShot.outcome.empty()) {
+    message_ = windowShot.outcome;
+    messageIsError_ = windowShot.failed;
+    windowShot.outcome.clear();
+  }
+  drawScreenshot();
+  ImGui::Separator();
+  drawMovie(clock, scene, now);
+  if (!message_.empty()) {
+    if (messageIsError_)
+      ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s", message_.c_str());
+    else
+      ImGui::TextWrapped("%s", message_.c_str());
+  }
+  ImGui::End();
+}
+
+void ExportPanel::drawScreenshot() {
+  ImGui::InputText("picture##path", screenshotPath_, sizeof screenshotPath_);
+  ImGui::RadioButton("3D view", &screenshotScope_, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("whole window", &screenshotScope_, 1);
+  ImGui::SameLine();
+  if (!ImGui::Button("Screenshot")) return;
+  if (screenshotScope_ == 0) {
+    screenshotPending_ = true;  // taken after the next scene render, before the panels
+    return;
+  }
+  windowShot.path = screenshotPath_;
+  ImGui::GetForegroundDrawList()->AddCallback(onWholeWindow, &windowShot);
+}
+
+void ExportPanel::drawMovie(CineClock& clock, CardiacScene& scene,
+                            CineClock::Clock::time_point now) {
+  if (exporting()) {
+    const MovieExport& m = *movie_;
+    const std::string label =
+        std::to_string(m.framesAdded()) + " / " + std::to_string(m.frameCount()) + " frames";
+    ImGui::ProgressBar(static_cast<float>(m.progress()), ImVec2(-1, 0), label.c_str());
+    if (ImGui::Button("Cancel")) {
+      movie_->cancel();
+      message_ = "movie cancelled: " + m.sink().path() + " removed";
+      messageIsError_ = false;
+      restore(clock, scene);
+      return;
+    }
+    showNextFrame(clock, scene, now);
+    return;
+  }
+  if (movie_ && movie_->done()) {  // just finished (or failed): hand the viewer back
+    restore(clock, scene);
+    movie_.reset();
+  }
+  ImGui::InputText("movie (.mp4, or folder/)", moviePath_, sizeof moviePath_);
+  ImGui::InputFloat("R-R cycles", &cycles_, 0.5f, 1.0f, "%.1f");
+  ImGui::InputInt("fps", &fps_);
+  ImGui::Checkbox("heart's own rate", &ownRate_);
+  if (!ownRate_) ImGui::SliderFloat("bpm##movie", &bpm_, 30.0f, 180.0f, "%.0f");
+  ImGui::SliderFloat("orbit (deg)", &orbit_, 0.0f, 360.0f, "%.0f");
+  if (ImGui::Button("Export movie")) start(clock, scene, now);
+}
+
+void ExportPanel::start(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now) {
+  try {
+    MoviePlan plan;
+    plan.cycles = cycles_;
+    plan.fps = fps_;
+    plan.rrSeconds = ownRate_ ? scene.rrIntervalMs() / 1000.0 : 60.0 / bpm_;
+    plan.orbitDegrees = orbit_;
+    const Rect view = viewRect(scene);
+    MovieFormat format;
+    format.fps = fps_;
+    format.width = view.width;
+    format.height = view.height;
+    if (!isSequenceFolder(moviePath_)) {
+      format.width -= format.width % 2;
+      format.height -= format.height % 2;
+    }
+    movie_ = std::make_unique<MovieExport>(plan, openFrameSink(moviePath_, format));
+  } catch (const std::exception& e) {
+    message_ = e.what();
+    messageIsError_ = true;
+    return;
+  }
+  savedClock_ = clock;
+  savedInterpolation_ = scene.temporalInterpolation();
+  scene.setTemporalInterpolation(true);
+  startCamera_ = vtkSmartPointer<vtkCamera>::New();
+  startCamera_->DeepCopy(scene.renderer()->GetActiveCamera());
+  message_.clear();
+  showNextFrame(clock, scene, now);
+}
+
+void ExportPanel::showNextFrame(CineClock& clock, CardiacScene& scene,
+                                CineClock::Clock::time_point now) {
+  // The clock, paused at the frame's cardiac time, is what the window shows.
+  std::vector<double> percent;
+  for (std::size_t k = 0; k < clock.phaseCount(); ++k) percent.push_back(clock.phasePercent(k));
+  const double rrS = movie_->plan().rrSeconds;
+  clock = CineClock(percent, 60.0 / rrS,
+                    now - std::chrono::duration_cast<CineClock::Clock::duration>(
+                              std::chrono::duration<double>(movie_->nextCardiacTime() * rrS)));
+  clock.pause(now);
+  vtkCamera* camera = scene.renderer()->GetActiveCamera();
+  camera->DeepCopy(startCamera_);
+  camera->Azimuth(movie_->nextAzimuth());  // about the view-up axis through the focal point
+}
+
+void ExportPanel::restore(CineClock& clock, CardiacScene& scene) {
+  if (savedClock_) clock = *savedClock_;
+  savedClock_.reset();
+  scene.setTemporalInterpolation(savedInterpolation_);
+  if (startCamera_) scene.renderer()->GetActiveCamera()->DeepCopy(startCamera_);
+  startCamera_ = nullptr;
+}
+
+void ExportPanel::afterSceneRender(CardiacScene& scene) {
+  if (!screenshotPending_ && !exporting()) return;
+  const Rect view = viewRect(scene);
+  try {
+    if (screenshotPending_) {
+      screenshotPending_ = false;
+      writeImage(readBackBuffer(view.x, view.y, view.width, view.height), screenshotPath_);
+      message_ = std::string("3D view saved to ") + screenshotPath_ + " (PNG)";
+      messageIsError_ = false;
+    }
+    if (exporting()) {
+      const int w = view.width - (isSequenceFolder(moviePath_) ? 0 : view.width % 2);
+      const int h = view.height - (isSequenceFolder(moviePath_) ? 0 : view.height % 2);
+      movie_->addFrame(readBackBuffer(view.x, view.y, w, h));
+      if (movie_->finished())
+        message_ = "movie: " + std::to_string(movie_->frameCount()) + " frames -> " +
+                   movie_->sink().path();
+    }
+  } catch (const std::exception& e) {
+    if (exporting()) movie_->cancel();  // e.g. the window was resized: the partial file goes
+    message_ = e.what();
+    messageIsError_ = true;
+  }
+}
+
+}  // namespace cardio

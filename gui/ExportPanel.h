@@ -1,0 +1,64 @@
+#pragma once
+// The workstation's export panel (ImGui): a screenshot of the 3D view or of the whole window
+// (PNG), and a movie of N R-R cycles of the 3D view (MP4 or, for a name ending in '/', a PNG
+// sequence) at the heart's own rate or a chosen one, optionally orbiting, with a progress bar
+// and Cancel. The movie runs frame by frame inside the main loop, so the window stays live: the
+// panel pauses the cine clock at the next frame's cardiac time (io/MovieExport) and turns the
+// camera; the window draws the frame as usual and hands the 3D view's pixels to
+// afterSceneRender, which encodes them. An MP4 of an odd-sized view drops its last column or
+// row (H.264 4:2:0 needs even sizes).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <vtkSmartPointer.h>
+
+#include "core/CineClock.h"
+#include "io/MovieExport.h"
+
+class vtkCamera;
+
+namespace cardio {
+
+class CardiacScene;
+
+class ExportPanel {
+ public:
+  ExportPanel();
+  ~ExportPanel();
+
+  // Draws the panel inside the current ImGui frame; while a movie runs, sets the clock and the
+  // camera for its next frame.
+  void draw(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
+  // Call after the scene has been drawn into the window's back buffer and before the panels:
+  // takes the 3D view's pixels for a pending screenshot or the running movie.
+  void afterSceneRender(CardiacScene& scene);
+  bool exporting() const { return movie_ && !movie_->done(); }
+
+ private:
+  void drawScreenshot();
+  void drawMovie(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
+  void start(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
+  // Back to the clock, camera and interpolation from before the movie.
+  void restore(CineClock& clock, CardiacScene& scene);
+  void showNextFrame(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
+
+  char screenshotPath_[512] = "cardio4d-screenshot.png";
+  int screenshotScope_ = 0;  // 0: 3D view, 1: whole window
+  bool screenshotPending_ = false;
+  char moviePath_[512] = "cardio4d-movie.mp4";
+  float cycles_ = 2.0f;
+  int fps_ = 25;
+  bool ownRate_ = true;  // the heart's own rate (the series' R-R), else bpm_
+  float bpm_ = 60.0f;
+  float orbit_ = 0.0f;
+  std::string message_;
+  bool messageIsError_ = false;
+
+  std::unique_ptr<MovieExport> movie_;
+  std::optional<CineClock> savedClock_;
+  vtkSmartPointer<vtkCamera> startCamera_;
+  bool savedInterpolation_ = true;
+};
+
+}  // namespace cardio
