@@ -49,21 +49,30 @@ const char* const kUsage =
     "  --no-jitter  no jittered ray starts (frames then match a still render exactly)\n"
     "  --json       print "
     "{\"frames\",\"width\",\"height\",\"fps\",\"duration_s\",\"bytes\",\"file\"}\n"
-    "Progress goes to stderr. Ctrl-C stops the export and removes what it wrote (the partial\n"
-    "MP4 or the PNG frames so far), exit status 130.\n";
+    "Progress goes to stderr. Ctrl-C (or SIGTERM) stops the export and removes what it wrote\n"
+    "(the partial MP4 or the PNG frames so far), exit status 130 (143).\n";
 
-volatile std::sig_atomic_t interrupted = 0;
+volatile std::sig_atomic_t interrupted = 0;  // the signal that stopped the export, 0: none
 
-void onInterrupt(int) { interrupted = 1; }
+void onInterrupt(int signal) { interrupted = signal; }
 
-// SIGINT sets the flag the frame loop polls while this lives; the old handler comes back after.
+// SIGINT and SIGTERM set the flag the frame loop polls while this lives; the old handlers come
+// back after.
 class InterruptGuard {
  public:
-  InterruptGuard() : previous_(std::signal(SIGINT, onInterrupt)) { interrupted = 0; }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  InterruptGuard()
+      : previousInt_(std::signal(SIGINT, onInterrupt)),
+        previousTerm_(std::signal(SIGTERM, onInterrupt)) {
+    interrupted = 0;
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, previousInt_);
+    std::signal(SIGTERM, previousTerm_);
+  }
 
  private:
-  void (*previous_)(int);
+  void (*previousInt_)(int);
+  void (*previousTerm_)(int);
 };
 
 double positive(const ArgParser& p, const std::string& name, double fallback) {
@@ -171,7 +180,7 @@ int runMovie(const std::vector<std::string>& args) {
       movie.cancel();
       std::cerr << "\nmovie: cancelled at frame " << movie.framesAdded() << " of "
                 << movie.frameCount() << "; removed " << o.out << "\n";
-      return 130;
+      return 128 + interrupted;  // the shell's convention: 130 for Ctrl-C, 143 for SIGTERM
     }
     vtkCamera* camera = scene.renderer()->GetActiveCamera();
     camera->DeepCopy(start);
