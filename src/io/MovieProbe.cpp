@@ -1,13 +1,17 @@
 #include "io/MovieProbe.h"
 
 #include <memory>
+#include <vector>
 #include <stdexcept>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/error.h>
+#include <libswscale/swscale.h>
 }
+
+#include <functional>
 
 namespace cardio {
 namespace {
@@ -32,19 +36,21 @@ std::runtime_error failure(const std::string& path, const std::string& what, int
                             (code < 0 ? std::string(": ") + text : ""));
 }
 
-// Receives every frame the decoder has ready; returns how many.
-int drain(Demuxer& d) {
+using FrameVisitor = std::function<void(const AVFrame&)>;
+
+// Receives every frame the decoder has ready, showing each to `visit`; returns how many.
+int drain(Demuxer& d, const FrameVisitor& visit) {
   int n = 0;
   while (avcodec_receive_frame(d.decoder, d.frame) == 0) {
     ++n;
+    visit(*d.frame);
     av_frame_unref(d.frame);
   }
   return n;
 }
 
-}  // namespace
-
-MovieProbe MovieProbe::read(const std::string& path) {
+// Opens `path`, fills the probe's stream fields and decodes every frame of its video stream.
+MovieProbe decode(const std::string& path, const FrameVisitor& visit) {
   Demuxer d;
   int code = avformat_open_input(&d.format, path.c_str(), nullptr, nullptr);
   if (code < 0) throw failure(path, "cannot open", code);
@@ -69,12 +75,52 @@ MovieProbe MovieProbe::read(const std::string& path) {
                         : double(d.format->duration) / AV_TIME_BASE;
   while (av_read_frame(d.format, d.packet) >= 0) {
     if (d.packet->stream_index == index && avcodec_send_packet(d.decoder, d.packet) == 0)
-      probe.frames += drain(d);
+      probe.frames += drain(d, visit);
     av_packet_unref(d.packet);
   }
   avcodec_send_packet(d.decoder, nullptr);  // flush the delayed frames
-  probe.frames += drain(d);
+  probe.frames += drain(d, visit);
   return probe;
+}
+
+RgbaImage toRgb(const AVFrame& frame) {
+  const int w = frame.width, h = frame.height;
+  SwsContext* scale =
+      sws_getContext(w, h, static_cast<AVPixelFormat>(frame.format), w, h, AV_PIX_FMT_RGB24,
+                     SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
+  if (!scale) throw std::runtime_error("movie: no conversion of its frames to RGB");
+  std::vector<uint8_t> rgb(static_cast<std::size_t>(3) * w * h);
+  uint8_t* target[1] = {rgb.data()};
+  const int stride[1] = {3 * w};
+  sws_scale(scale, frame.data, frame.linesize, 0, h, target, stride);
+  sws_freeContext(scale);
+  RgbaImage image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* p = &rgb[3 * (static_cast<std::size_t>(h - 1 - y) * w + x)];
+      float* q = image.pixel(x, y);
+      for (int ch = 0; ch < 3; ++ch) q[ch] = p[ch] / 255.0f;
+      q[3] = 1.0f;
+    }
+  return image;
+}
+
+}  // namespace
+
+MovieProbe MovieProbe::read(const std::string& path) {
+  return decode(path, [](const AVFrame&) {});
+}
+
+RgbaImage MovieProbe::frame(const std::string& path, int index) {
+  RgbaImage image;
+  int seen = 0;
+  const MovieProbe probe = decode(path, [&](const AVFrame& f) {
+    if (seen++ == index) image = toRgb(f);
+  });
+  if (image.empty())
+    throw std::out_of_range("movie " + path + ": no frame " + std::to_string(index) + " (it has " +
+                            std::to_string(probe.frames) + ")");
+  return image;
 }
 
 }  // namespace cardio

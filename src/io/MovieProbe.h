@@ -5,6 +5,8 @@
 // `cardio4d movie` prints it.
 #include <string>
 
+#include "core/RgbaImage.h"
+
 namespace cardio {
 
 struct MovieProbe {
@@ -16,6 +18,9 @@ struct MovieProbe {
 
   // Throws std::runtime_error naming the file when it cannot be opened or has no video stream.
   static MovieProbe read(const std::string& path);
+  // Decoded frame `index` (in display order) as 8-bit RGB, row 0 at the bottom like every
+  // RgbaImage; throws std::runtime_error as read, or std::out_of_range past the last frame.
+  static RgbaImage frame(const std::string& path, int index);
 };
 
 }  // namespace cardio

@@ -98,6 +98,9 @@ void MovieWriter::open() {
   c.context->width = w;
   c.context->height = h;
   c.context->pix_fmt = AV_PIX_FMT_YUV420P;
+  // What libswscale converts to by default, tagged so that players convert back the same way.
+  c.context->color_range = AVCOL_RANGE_MPEG;
+  c.context->colorspace = AVCOL_SPC_SMPTE170M;
   c.context->time_base = av_inv_q(rate);
   c.context->framerate = rate;
   c.context->gop_size = std::max(1, static_cast<int>(std::lround(2 * format.fps)));
@@ -126,8 +129,8 @@ void MovieWriter::open() {
   c.frame->height = h;
   code = av_frame_get_buffer(c.frame, 0);
   if (code < 0) fail("cannot allocate a frame", code);
-  c.scale = sws_getContext(w, h, AV_PIX_FMT_RGB24, w, h, AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr,
-                           nullptr, nullptr);
+  c.scale = sws_getContext(w, h, AV_PIX_FMT_RGB24, w, h, AV_PIX_FMT_YUV420P,
+                           SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
   if (!c.scale) fail("no RGB to YUV 4:2:0 conversion", 0);
   c.rgb.resize(static_cast<std::size_t>(3) * w * h);
 }

@@ -48,12 +48,22 @@ int maxDifference(const RgbaImage& a, const RgbaImage& b) {
   return static_cast<int>(std::lround(worst * 255));
 }
 
+// Mean absolute difference over the RGB channels, in 8-bit steps.
+double meanDifference(const RgbaImage& a, const RgbaImage& b) {
+  EXPECT_TRUE(a.sameSize(b));
+  double sum = 0;
+  for (std::size_t p = 0; p < a.pixelCount(); ++p)
+    for (int ch = 0; ch < 3; ++ch) sum += std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
+  return 255 * sum / (3.0 * a.pixelCount());
+}
+
 TEST(CliMovie, Mp4DecodesToTheFramesSizeAndRateAskedFor) {
   NEED_DISPLAY();
   TempDir dir("movie");
   const std::string mp4 = dir.file("beat.mp4");
-  const CliRun run =
-      cardio4d("movie " + kPhantom + " --out " + mp4 + " --fps 20 --size 160x128 --json", dir);
+  const CliRun run = cardio4d(
+      "movie " + kPhantom + " --out " + mp4 + " --fps 20 --size 160x128 --mapper softrc --json",
+      dir);
   ASSERT_EQ(run.status, 0) << run.err;
   const MovieProbe probe = MovieProbe::read(mp4);
   EXPECT_EQ(probe.frames, 16);  // round(0.8 s * 20 fps)
@@ -66,6 +76,30 @@ TEST(CliMovie, Mp4DecodesToTheFramesSizeAndRateAskedFor) {
   EXPECT_EQ(j["frames"], 16);
   EXPECT_EQ(j["bytes"], fs::file_size(mp4));
   EXPECT_EQ(j["file"], mp4);
+}
+
+// The MP4's pictures are the PNG sequence's (the same frames, H.264 at CRF 20 in between): each
+// decoded frame is within a mean of 5 8-bit steps of its PNG (the 8-bit limited-range YUV round
+// trip alone moves a colour by up to 3 steps, lossless or not), and nearer to it than to the
+// PNG a quarter of a beat away.
+TEST(CliMovie, Mp4FramesAreThePngFrames) {
+  NEED_DISPLAY();
+  TempDir dir("movie");
+  const std::string mp4 = dir.file("beat.mp4"), frames = dir.file("frames") + "/";
+  const std::string common = " --fps 20 --size 96x80 --mapper softrc";
+  ASSERT_EQ(cardio4d("movie " + kPhantom + " --out " + mp4 + common, dir).status, 0);
+  ASSERT_EQ(cardio4d("movie " + kPhantom + " --out " + frames + common, dir).status, 0);
+  auto png = [&](int i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    return readImage(frames + name);
+  };
+  for (int i : {0, 6, 15}) {
+    const RgbaImage decoded = MovieProbe::frame(mp4, i);
+    const double own = meanDifference(decoded, png(i));
+    EXPECT_LT(own, 5.0) << i;
+    EXPECT_LT(own, meanDifference(decoded, png((i + 4) % 16))) << i;
+  }
 }
 
 TEST(CliMovie, CyclesAndHeartRateSetTheLength) {

@@ -95,6 +95,36 @@ TEST(MovieWriter, Mp4HoldsEveryFrameAtTheRate) {
   EXPECT_NEAR(probe.durationS, 2.0, 1e-6);
 }
 
+// Mean absolute difference over the RGB channels, 8-bit steps.
+double meanDifference(const RgbaImage& a, const RgbaImage& b) {
+  double sum = 0;
+  for (std::size_t p = 0; p < a.pixelCount(); ++p)
+    for (int ch = 0; ch < 3; ++ch) sum += std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
+  return 255 * sum / (3.0 * a.pixelCount());
+}
+
+// H.264 is lossy: each decoded frame is near the one sent (CRF 20, 4:2:0), and nearer to it than
+// to its neighbours, so the frames come back in order.
+TEST(MovieWriter, DecodedFramesAreTheFramesSentInOrder) {
+  TempDir dir("export");
+  const std::string path = dir.file("ramp.mp4");
+  MovieWriter writer(path, format(64, 48, 25));
+  for (int i = 0; i < 10; ++i) writer.addFrame(testFrame(64, 48, i));
+  writer.finish();
+  for (int i : {0, 4, 9}) {
+    const RgbaImage decoded = MovieProbe::frame(path, i);
+    ASSERT_EQ(decoded.width(), 64);
+    const double own = meanDifference(decoded, testFrame(64, 48, i));
+    EXPECT_LT(own, 6.0) << i;
+    for (int other : {i - 1, i + 1}) {
+      if (other < 0 || other >= 10) continue;
+      const double neighbour = meanDifference(decoded, testFrame(64, 48, other));
+      EXPECT_LT(own, neighbour) << i << " " << other;
+    }
+  }
+  EXPECT_THROW(MovieProbe::frame(path, 10), std::out_of_range);
+}
+
 TEST(MovieWriter, RefusesOddSizesAndWrongFrames) {
   TempDir dir("export");
   const std::string path = dir.file("odd.mp4");
