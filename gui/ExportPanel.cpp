@@ -146,7 +146,8 @@ void ExportPanel::drawMovie(CineClock& clock, CardiacScene& scene,
     restore(clock, scene);
     movie_.reset();
   }
-  ImGui::InputText("movie (.mp4, or folder/)", moviePath_, sizeof moviePath_);
+  ImGui::InputText("movie", moviePath_, sizeof moviePath_);
+  ImGui::TextDisabled("a .mp4, or a folder/ for PNG frames");
   ImGui::InputFloat("R-R cycles", &cycles_, 0.5f, 1.0f, "%.1f");
   ImGui::InputInt("fps", &fps_);
   ImGui::Checkbox("heart's own rate", &ownRate_);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -162,6 +163,7 @@ int runMovie(const std::vector<std::string>& args) {
   const InterruptGuard guard;
   auto series = std::make_shared<const PhaseSeries>(loadSeries(p.positionals()[0], nanOption(p)));
   o.plan.rrSeconds = o.heartRate ? 60.0 / *o.heartRate : series->rrIntervalMs() / 1000.0;
+  if (interrupted) return 128 + interrupted;  // during the load: nothing written yet
   // The output is opened once the plan is known: a bad path fails before any rendering.
   MovieExport movie(o.plan, openFrameSink(o.out, o.format));
   CardiacScene scene(series, tf);
