@@ -139,7 +139,14 @@ void ExportPanel::drawMovie(CineClock& clock, CardiacScene& scene,
       restore(clock, scene);
       return;
     }
-    showNextFrame(clock, scene, now);
+    // The whole window is read while ImGui renders, after this: that frame is one further on.
+    bool queued = false;
+    if (movieScope_ == 1 && renderedFrame_ == m.framesAdded()) {
+      ImGui::GetForegroundDrawList()->AddCallback(onWindowFrame, this);
+      queued = true;
+    }
+    const int next = m.framesAdded() + (queued ? 1 : 0);
+    if (next < m.frameCount()) showFrame(next, clock, scene, now);
     return;
   }
   if (movie_ && movie_->done()) {  // just finished (or failed): hand the viewer back
@@ -153,6 +160,10 @@ void ExportPanel::drawMovie(CineClock& clock, CardiacScene& scene,
   ImGui::Checkbox("heart's own rate", &ownRate_);
   if (!ownRate_) ImGui::SliderFloat("bpm##movie", &bpm_, 30.0f, 180.0f, "%.0f");
   ImGui::SliderFloat("orbit (deg)", &orbit_, 0.0f, 360.0f, "%.0f");
+  ImGui::RadioButton("3D view##movie", &movieScope_, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("whole window##movie", &movieScope_, 1);
+  ImGui::SameLine();
   if (ImGui::Button("Export movie")) start(clock, scene, now);
 }
 
@@ -163,7 +174,11 @@ void ExportPanel::start(CineClock& clock, CardiacScene& scene, CineClock::Clock:
     plan.fps = fps_;
     plan.rrSeconds = ownRate_ ? scene.rrIntervalMs() / 1000.0 : 60.0 / bpm_;
     plan.orbitDegrees = orbit_;
-    const Rect view = viewRect(scene);
+    Rect view = viewRect(scene);
+    if (movieScope_ == 1) {
+      view = {0, 0, 0, 0};
+      glfwGetFramebufferSize(glfwGetCurrentContext(), &view.width, &view.height);
+    }
     MovieFormat format;
     format.fps = fps_;
     format.width = view.width;
@@ -184,22 +199,24 @@ void ExportPanel::start(CineClock& clock, CardiacScene& scene, CineClock::Clock:
   startCamera_ = vtkSmartPointer<vtkCamera>::New();
   startCamera_->DeepCopy(scene.renderer()->GetActiveCamera());
   message_.clear();
-  showNextFrame(clock, scene, now);
+  renderedFrame_ = -1;
+  showFrame(0, clock, scene, now);
 }
 
-void ExportPanel::showNextFrame(CineClock& clock, CardiacScene& scene,
-                                CineClock::Clock::time_point now) {
+void ExportPanel::showFrame(int frame, CineClock& clock, CardiacScene& scene,
+                            CineClock::Clock::time_point now) {
   // The clock, paused at the frame's cardiac time, is what the window shows.
   std::vector<double> percent;
   for (std::size_t k = 0; k < clock.phaseCount(); ++k) percent.push_back(clock.phasePercent(k));
   const double rrS = movie_->plan().rrSeconds;
   clock = CineClock(percent, 60.0 / rrS,
                     now - std::chrono::duration_cast<CineClock::Clock::duration>(
-                              std::chrono::duration<double>(movie_->nextCardiacTime() * rrS)));
+                              std::chrono::duration<double>(movie_->cardiacTime(frame) * rrS)));
   clock.pause(now);
   vtkCamera* camera = scene.renderer()->GetActiveCamera();
   camera->DeepCopy(startCamera_);
-  camera->Azimuth(movie_->nextAzimuth());  // about the view-up axis through the focal point
+  camera->Azimuth(movie_->azimuth(frame));  // about the view-up axis through the focal point
+  shownFrame_ = frame;
 }
 
 void ExportPanel::restore(CineClock& clock, CardiacScene& scene) {
@@ -208,28 +225,46 @@ void ExportPanel::restore(CineClock& clock, CardiacScene& scene) {
   scene.setTemporalInterpolation(savedInterpolation_);
   if (startCamera_) scene.renderer()->GetActiveCamera()->DeepCopy(startCamera_);
   startCamera_ = nullptr;
+  shownFrame_ = renderedFrame_ = -1;
 }
 
 void ExportPanel::afterSceneRender(CardiacScene& scene) {
-  if (!screenshotPending_ && !exporting()) return;
+  renderedFrame_ = shownFrame_;
   const Rect view = viewRect(scene);
-  try {
-    if (screenshotPending_) {
-      screenshotPending_ = false;
+  if (screenshotPending_) {
+    screenshotPending_ = false;
+    try {
       writeImage(readBackBuffer(view.x, view.y, view.width, view.height), screenshotPath_);
       message_ = std::string("3D view saved to ") + screenshotPath_ + " (PNG)";
       messageIsError_ = false;
+    } catch (const std::exception& e) {
+      message_ = e.what();
+      messageIsError_ = true;
     }
-    if (exporting()) {
-      const int w = view.width - (isSequenceFolder(moviePath_) ? 0 : view.width % 2);
-      const int h = view.height - (isSequenceFolder(moviePath_) ? 0 : view.height % 2);
-      movie_->addFrame(readBackBuffer(view.x, view.y, w, h));
-      if (movie_->finished())
-        message_ = "movie: " + std::to_string(movie_->frameCount()) + " frames -> " +
-                   movie_->sink().path();
+  }
+  if (exporting() && movieScope_ == 0 && renderedFrame_ == movie_->framesAdded())
+    addMovieFrame(view.x, view.y, view.width, view.height);
+}
+
+void ExportPanel::onWindowFrame(const ImDrawList*, const ImDrawCmd* command) {
+  auto* panel = static_cast<ExportPanel*>(command->UserCallbackData);
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(glfwGetCurrentContext(), &width, &height);
+  if (panel->exporting()) panel->addMovieFrame(0, 0, width, height);
+}
+
+void ExportPanel::addMovieFrame(int x, int y, int width, int height) {
+  const bool mp4 = !isSequenceFolder(moviePath_);
+  try {
+    movie_->addFrame(
+        readBackBuffer(x, y, width - (mp4 ? width % 2 : 0), height - (mp4 ? height % 2 : 0)));
+    if (movie_->finished()) {
+      message_ =
+          "movie: " + std::to_string(movie_->frameCount()) + " frames -> " + movie_->sink().path();
+      messageIsError_ = false;
     }
   } catch (const std::exception& e) {
-    if (exporting()) movie_->cancel();  // e.g. the window was resized: the partial file goes
+    movie_->cancel();  // e.g. the window was resized: the partial file goes
     message_ = e.what();
     messageIsError_ = true;
   }

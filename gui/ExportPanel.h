@@ -1,12 +1,13 @@
 #pragma once
 // The workstation's export panel (ImGui): a screenshot of the 3D view or of the whole window
-// (PNG), and a movie of N R-R cycles of the 3D view (MP4 or, for a name ending in '/', a PNG
-// sequence) at the heart's own rate or a chosen one, optionally orbiting, with a progress bar
-// and Cancel. The movie runs frame by frame inside the main loop, so the window stays live: the
-// panel pauses the cine clock at the next frame's cardiac time (io/MovieExport) and turns the
-// camera; the window draws the frame as usual and hands the 3D view's pixels to
-// afterSceneRender, which encodes them. An MP4 of an odd-sized view drops its last column or
-// row (H.264 4:2:0 needs even sizes).
+// (PNG), and a movie of N R-R cycles of the 3D view or of the whole window (MP4 or, for a name
+// ending in '/', a PNG sequence) at the heart's own rate or a chosen one, optionally orbiting,
+// with a progress bar and Cancel. The movie runs frame by frame inside the main loop, so the
+// window stays live: the panel pauses the cine clock at the next frame's cardiac time
+// (io/MovieExport) and turns the camera; the window draws that frame as usual, and its pixels
+// are encoded: the 3D view's in afterSceneRender, before the panels cover it; the whole
+// window's while ImGui renders, after every panel. An MP4 of an odd-sized view drops its last
+// column or row (H.264 4:2:0 needs even sizes).
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,8 @@
 #include "io/MovieExport.h"
 
 class vtkCamera;
+struct ImDrawCmd;
+struct ImDrawList;
 
 namespace cardio {
 
@@ -41,7 +44,13 @@ class ExportPanel {
   void start(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
   // Back to the clock, camera and interpolation from before the movie.
   void restore(CineClock& clock, CardiacScene& scene);
-  void showNextFrame(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now);
+  // Clock and camera for movie frame `frame`, which the next loop iteration draws.
+  void showFrame(int frame, CineClock& clock, CardiacScene& scene,
+                 CineClock::Clock::time_point now);
+  // The frame just drawn, `width` x `height` from (x, y), cropped to even sides for an MP4.
+  void addMovieFrame(int x, int y, int width, int height);
+  // ImGui draw callback: the whole window as the movie's frame.
+  static void onWindowFrame(const ImDrawList* list, const ImDrawCmd* command);
 
   char screenshotPath_[512] = "cardio4d-screenshot.png";
   int screenshotScope_ = 0;  // 0: 3D view, 1: whole window
@@ -52,6 +61,7 @@ class ExportPanel {
   bool ownRate_ = true;  // the heart's own rate (the series' R-R), else bpm_
   float bpm_ = 60.0f;
   float orbit_ = 0.0f;
+  int movieScope_ = 0;  // 0: 3D view, 1: whole window
   std::string message_;
   bool messageIsError_ = false;
 
@@ -59,6 +69,8 @@ class ExportPanel {
   std::optional<CineClock> savedClock_;
   vtkSmartPointer<vtkCamera> startCamera_;
   bool savedInterpolation_ = true;
+  int shownFrame_ = -1;     // the movie frame the clock and camera are set for
+  int renderedFrame_ = -1;  // the movie frame the window drew last
 };
 
 }  // namespace cardio
