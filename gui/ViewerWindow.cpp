@@ -311,6 +311,7 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   mprPanel_.draw(layout_, *outlines_);
   study_->drawPanel();
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
+  exportPanel_.draw(clock_, scene_, now);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -374,7 +375,9 @@ void ViewerWindow::renderViews() {
   layout_.update({scene_.cardiacTime(), scene_.temporalInterpolation(), scene_.shownPhase()});
   study_->frame(clock_, CineClock::Clock::now());  // ROI statistics of this frame, autosave
   outlines_->update();
-  if (layout_.show3d()) stereoDisplay_->render();
+  if (!layout_.show3d()) return;
+  stereoDisplay_->render();
+  exportPanel_.afterSceneRender(scene_);  // the 3D view, before the panels cover it
 }
 
 void ViewerWindow::saveScreenshots(bool last) {
