@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -39,6 +40,25 @@ void TransferFunction::addOpacity(double hu, double opacityPerUnit) {
   if (!(opacityPerUnit >= 0 && opacityPerUnit <= 1))
     throw std::invalid_argument("opacity must be in [0, 1]");
   insert(opacity_, {hu, {std::min(opacityPerUnit, kMaxOpacity), 0, 0}});
+  ++revision_;
+}
+
+namespace {
+void eraseAt(std::vector<TransferFunction::Node>& nodes, std::size_t index, const char* what) {
+  if (index >= nodes.size())
+    throw std::out_of_range(std::string(what) + " node " + std::to_string(index) + " of " +
+                            std::to_string(nodes.size()));
+  nodes.erase(nodes.begin() + static_cast<std::ptrdiff_t>(index));
+}
+}  // namespace
+
+void TransferFunction::removeColor(std::size_t index) {
+  eraseAt(color_, index, "colour");
+  ++revision_;
+}
+
+void TransferFunction::removeOpacity(std::size_t index) {
+  eraseAt(opacity_, index, "opacity");
   ++revision_;
 }
 

@@ -3,6 +3,7 @@
 // opacity is the alpha of a slab `unitDistanceMm` thick, so a renderer can turn it into an
 // extinction coefficient tau = -ln(1 - alpha) / unit and correct for any step it takes.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ class TransferFunction {
 
   void addColor(double hu, const Rgb& rgb);
   void addOpacity(double hu, double opacityPerUnit);
+  // Drop the node at `index` (HU order); std::out_of_range past the end.
+  void removeColor(std::size_t index);
+  void removeOpacity(std::size_t index);
   void clear();
 
   Rgb color(double hu) const;
