@@ -16,7 +16,7 @@ find_package(Threads REQUIRED)
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  IOImage ImagingCore
+  FiltersCore IOImage ImagingCore
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType)
 # vtk-dicom (on GDCM): DICOM scanning, reading and writing; its config needs VTK found first.

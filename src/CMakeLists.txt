@@ -21,7 +21,7 @@ target_compile_definitions(cardio_io PRIVATE CARDIO4D_DATA_DIR="${CARDIO4D_DATA_
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
 add_library(cardio_render STATIC ${RENDER_SOURCES})
 target_link_libraries(cardio_render PUBLIC cardio_core cardio_io
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonTransforms
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonTransforms VTK::FiltersCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle VTK::IOImage VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType OpenGL::GL cardio_shaders)

@@ -235,6 +235,15 @@ BloodPool BloodPoolSegmenter::segment(const Volume& volume, const Vec3& seedMm) 
   auto inChamber = [&](int i, int j, int k) {
     return crop.inside(i, j, k) && member[crop.index(i, j, k)];
   };
+  if (options_.keepMask) {
+    result.mask.lo = crop.lo;
+    result.mask.dims = crop.dims;
+    result.mask.fraction.assign(crop.size(), 0.0f);
+  }
+  auto count = [&](std::size_t n, double fraction) {
+    if (options_.keepMask) result.mask.fraction[n] = static_cast<float>(fraction);
+    return fraction;
+  };
   double sum = 0;
   std::size_t cut = 0;
   for (int k = 0; k < crop.dims[2]; ++k)
@@ -245,11 +254,11 @@ BloodPool BloodPoolSegmenter::segment(const Volume& volume, const Vec3& seedMm) 
         for (const auto& s : kSteps) touching += inChamber(i + s[0], j + s[1], k + s[2]);
         const double hu = volume.at(i + crop.lo[0], j + crop.lo[1], k + crop.lo[2]);
         if (member[n]) {
-          sum += touching == 6 ? 1.0 : threshold_.bloodFraction(hu);
+          sum += count(n, touching == 6 ? 1.0 : threshold_.bloodFraction(hu));
         } else if (pool[n]) {
           ++cut;
         } else if (touching > 0) {
-          sum += threshold_.bloodFraction(hu);
+          sum += count(n, threshold_.bloodFraction(hu));
         }
       }
   result.found = true;

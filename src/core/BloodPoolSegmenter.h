@@ -18,7 +18,9 @@
 //  4. Volume by partial-volume fraction: chamber voxels whose six neighbours are all chamber
 //     count 1; the chamber's boundary voxels, and the voxels below threshold touching them,
 //     count BloodThreshold::bloodFraction(HU).
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "core/BloodThreshold.h"
 #include "core/Volume.h"
@@ -27,6 +29,19 @@ namespace cardio {
 
 struct BloodPoolOptions {
   bool papillaryInPool = true;
+  bool keepMask = false;  // fill BloodPool::mask (the viewer's surface and outlines)
+};
+
+// What step 4 counted, voxel by voxel, over a box of the volume: 1 inside the chamber, the
+// partial-volume fraction on its boundary and the voxels touching it, 0 elsewhere (the cut-off
+// pool beyond a neck included). Summed and multiplied by the voxel volume it is volumeMl; its
+// 0.5 iso-surface is the chamber wall.
+struct BloodPoolMask {
+  std::array<int, 3> lo{0, 0, 0}, dims{0, 0, 0};  // the box: first voxel and size, in voxels
+  std::vector<float> fraction;                    // x fastest, dims[0] * dims[1] * dims[2]
+  float at(int i, int j, int k) const {
+    return fraction[(static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i];
+  }
 };
 
 struct BloodPool {
@@ -35,6 +50,7 @@ struct BloodPool {
   double cutOffMl = 0;     // pool volume beyond the necks, left out by the leak guard
   Vec3 centreMm{0, 0, 0};  // the largest inscribed ball's centre (a seed for other phases)
   double inscribedRadiusMm = 0;
+  BloodPoolMask mask;  // with BloodPoolOptions::keepMask only
 };
 
 class BloodPoolSegmenter {

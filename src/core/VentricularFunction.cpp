@@ -9,7 +9,12 @@
 namespace cardio {
 
 ChamberFunction VentricularFunction::measure(const PhaseSeries& series, const Vec3& seedMm,
-                                             const BloodPoolOptions& options) {
+                                             const BloodPoolOptions& options,
+                                             FunctionProgress* progress) {
+  auto cancelled = [progress] { return progress && progress->cancel.load(); };
+  auto done = [progress] {
+    if (progress) ++progress->phasesDone;
+  };
   if (series.empty()) throw std::invalid_argument("function: the series has no phases");
   const BloodThreshold threshold =
       BloodThreshold::fromNeighbourhood(series.phase(0).volume, seedMm);
@@ -19,9 +24,13 @@ ChamberFunction VentricularFunction::measure(const PhaseSeries& series, const Ve
   pools[0] = segmenter.segment(series.phase(0).volume, seedMm);
   if (!pools[0].found)
     throw std::invalid_argument("function: no blood pool at the seed in phase 0");
+  done();
   parallelFor(static_cast<long>(n) - 1, [&](long k) {
+    if (cancelled()) return;
     pools[k + 1] = segmenter.segment(series.phase(k + 1).volume, pools[0].centreMm);
+    done();
   });
+  if (cancelled()) throw FunctionCancelled("function: cancelled");
 
   ChamberFunction f;
   f.seedMm = seedMm;
@@ -34,6 +43,7 @@ ChamberFunction VentricularFunction::measure(const PhaseSeries& series, const Ve
     f.phasePercent.push_back(series.phase(k).rrPercent);
     f.volumesMl.push_back(pools[k].volumeMl);
     f.cutOffMl.push_back(pools[k].cutOffMl);
+    if (options.keepMask) f.masks.push_back(std::move(pools[k].mask));
   }
   const auto& v = f.volumesMl;
   f.phaseEd = static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
