@@ -71,6 +71,14 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
   initImGui();
   outlines_ = std::make_unique<PlaneOutlines>(scene_.renderer(), layout_.views());
   placePanels(options);
+  // Cardiac function and the transfer-function editor.
+  functionPanel_ = std::make_unique<FunctionPanel>(scene_.series(), scene_.renderer());
+  layout_.addTool(functionPanel_.get());
+  tfEditor_ = std::make_unique<TransferFunctionEditor>(scene_.series());
+  const float panelsLeft = options.layout != "single" ? layout_.rect3dMin().x : 0;
+  functionPanel_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 68, true);
+  tfEditor_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 96, true);
+  if (!options.function.empty()) functionPanel_->start(options.function, std::nullopt, true);
   if (options.script)
     script_ = std::make_unique<ScriptPlayer>(
         *options.script, window_,
@@ -87,6 +95,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
 
 ViewerWindow::~ViewerWindow() {
   outlines_.reset();
+  functionPanel_.reset();  // joins its worker; its surface leaves the renderer with the context
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -299,6 +308,8 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
   panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
   mprPanel_.draw(layout_, *outlines_);
+  functionPanel_->draw(scene_.cardiacTime());
+  tfEditor_->draw(scene_);
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -362,6 +373,7 @@ void ViewerWindow::renderViews() {
   layout_.arrange(width, height);
   layout_.update({scene_.cardiacTime(), scene_.temporalInterpolation(), scene_.shownPhase()});
   outlines_->update();
+  functionPanel_->update(scene_.shownPhase());
   if (layout_.show3d()) stereoDisplay_->render();
 }
 

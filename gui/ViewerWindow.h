@@ -13,9 +13,11 @@
 
 #include "CameraControl.h"
 #include "EcgPanel.h"
+#include "FunctionPanel.h"
 #include "Layout.h"
 #include "MprPanel.h"
 #include "StereoDisplay.h"
+#include "TransferFunctionEditor.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
 
@@ -49,6 +51,9 @@ struct ViewerWindowOptions {
   const InputScript* script = nullptr;  // replayed (ScriptPlayer); the window closes at its end
   std::string screenshotAtEnd;          // non-empty: the last frame to this PNG
   std::string stateJson;                // non-empty: the state at exit to this JSON (StateJson.h)
+  // Cardiac function (view --function lv|rv): the function panel measures that chamber from an
+  // automatic seed as the window opens, and prints the result on stdout ("function: ...").
+  std::string function;
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -133,6 +138,9 @@ class ViewerWindow {
   std::unique_ptr<ScriptPlayer> script_;
   std::string scriptScreenshot_;  // asked for by the script this frame
   std::string screenshotAtEnd_, stateJson_;
+  // Cardiac function and the transfer-function editor (docs/FUNCTION.md, docs/TF-EDITOR.md).
+  std::unique_ptr<FunctionPanel> functionPanel_;
+  std::unique_ptr<TransferFunctionEditor> tfEditor_;
 };
 
 }  // namespace cardio

@@ -31,6 +31,7 @@ constexpr const char* usage =
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
     "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
     "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
+    "                     [--function lv|rv]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -60,6 +61,9 @@ constexpr const char* usage =
     "               key, screenshot; docs/WORKSTATION.md); the window closes at its end\n"
     "  --screenshot-at-end FILE.png  with --script or --exit-after-*: the last frame to FILE\n"
     "  --state-json FILE  on closing: the layout, planes, window/level and HU probe as JSON\n"
+    "  --function   lv|rv: the function panel measures that chamber from an automatic seed as\n"
+    "               the window opens (in the background) and prints 'function: ...' with EDV,\n"
+    "               ESV, SV and EF on stdout when done (docs/FUNCTION.md)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
@@ -117,7 +121,7 @@ int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
                   "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
-                  "screenshot-at-end", "state-json"},
+                  "screenshot-at-end", "state-json", "function"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -164,6 +168,11 @@ int runView(const std::vector<std::string>& argv) {
       !args.has("exit-after-seconds"))
     throw UsageError("--screenshot-at-end takes the last frame: give --script or --exit-after-*");
   window.stateJson = args.value("state-json", "");
+  window.function = args.value("function", "");
+  if (!window.function.empty() && window.function != "lv" && window.function != "rv")
+    throw UsageError("option --function expects lv or rv, got '" + window.function + "'");
+  if (args.has("headless") && args.has("function"))
+    throw UsageError("--function measures in the window: not with --headless");
   if (args.has("exit-after-seconds")) {
     window.exitAfterSeconds = args.number("exit-after-seconds", 0);
     if (!(window.exitAfterSeconds > 0))
@@ -173,6 +182,9 @@ int runView(const std::vector<std::string>& argv) {
     throw UsageError("--script and --state-json drive the window: not with --headless");
 #else
   if (args.has("script")) throw UsageError("--script needs the window, and this build has none");
+  if (args.has("function"))
+    throw UsageError(
+        "--function needs the window, and this build has none (use cardio4d function)");
   if (args.has("ecg")) throw UsageError("--ecg needs the window, and this build has none");
   if (!args.has("headless")) std::cerr << "view: built without the window: rendering headless\n";
 #endif

@@ -97,6 +97,7 @@ class CardiacScene {
 
   // The optics of RENDERING.md: to HWRC as such, to vtk-gpu through makeVolumeProperty.
   void setTransferFunction(const TransferFunction& transferFunction);
+  const TransferFunction& transferFunction() const { return transferFunction_; }
   // Gradient (Phong) shading on top, a display choice of the workstation: it shows the chamber
   // walls as surfaces but is outside the optics contract, so renderers are compared unshaded.
   // HWRC and vtk-gpu shade; SOFTRC has no shading.

@@ -86,11 +86,15 @@ void ChamberSurface::setSurfaces(std::vector<vtkSmartPointer<vtkPolyData>> surfa
   mapper_->SetInputData(surfaces_.empty() ? vtkSmartPointer<vtkPolyData>::New() : surfaces_[0]);
 }
 
+vtkPolyData* ChamberSurface::surface(std::size_t phase) const { return surfaces_.at(phase); }
+
 void ChamberSurface::showPhase(std::size_t phase) {
   if (phase == shown_ || phase >= surfaces_.size()) return;
   shown_ = phase;
   mapper_->SetInputData(surfaces_[phase]);
 }
+
+vtkActor* ChamberSurface::actor() const { return actor_; }
 
 void ChamberSurface::setVisible(bool visible) {
   actor_->SetVisibility(visible && !surfaces_.empty());

@@ -34,12 +34,12 @@ class ChamberSurface {
   // The surfaces of every phase (index = phase); the actor shows phase 0 until showPhase.
   void setSurfaces(std::vector<vtkSmartPointer<vtkPolyData>> surfaces);
   std::size_t phaseCount() const { return surfaces_.size(); }
-  vtkPolyData* surface(std::size_t phase) const { return surfaces_.at(phase); }
+  vtkPolyData* surface(std::size_t phase) const;
   // Nothing happens when the phase is the one shown or no surfaces are set.
   void showPhase(std::size_t phase);
   std::size_t shownPhase() const { return shown_; }
 
-  vtkActor* actor() const { return actor_; }
+  vtkActor* actor() const;
   void setVisible(bool visible);
   void setOpacity(double opacity);
   void setColor(double r, double g, double b);
