@@ -81,7 +81,7 @@ class FunctionPanel : public MprTool {
   bool papillaryIn_ = true;
   bool picking_ = false;
   bool showSurface_ = true, showOutline_ = true;
-  float surfaceOpacity_ = 0.6f;
+  float surfaceOpacity_ = 1.0f;
   std::size_t shownPhase_ = 0;
 
   // The measurement under way (worker_) and what it hands back.

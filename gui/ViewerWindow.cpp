@@ -448,8 +448,10 @@ int ViewerWindow::run() {
     const auto now = CineClock::Clock::now();
     if (script_) script_->step(now);
     const bool scriptDone = script_ && script_->done();
+    // A --function measurement under way holds the window open past --exit-after-seconds.
     const bool timeUp = exitAfterSeconds_ > 0 &&
-                        std::chrono::duration<double>(now - begin).count() >= exitAfterSeconds_;
+                        std::chrono::duration<double>(now - begin).count() >= exitAfterSeconds_ &&
+                        !functionPanel_->running();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
     // Exponential smoothing over roughly the last ten frames.

@@ -52,7 +52,8 @@ struct ViewerWindowOptions {
   std::string screenshotAtEnd;          // non-empty: the last frame to this PNG
   std::string stateJson;                // non-empty: the state at exit to this JSON (StateJson.h)
   // Cardiac function (view --function lv|rv): the function panel measures that chamber from an
-  // automatic seed as the window opens, and prints the result on stdout ("function: ...").
+  // automatic seed as the window opens, and prints the result on stdout ("function: ...");
+  // exitAfterSeconds waits for it.
   std::string function;
 };
 

@@ -22,7 +22,8 @@ ChamberSurface::ChamberSurface()
   actor_->SetMapper(mapper_);
   actor_->VisibilityOff();  // until there is a surface
   setColor(0.95, 0.35, 0.3);
-  setOpacity(0.6);
+  setOpacity(1.0);  // opaque: HWRC stops its rays at the surface (translucent geometry is not
+                    // composited with the volume)
 }
 
 ChamberSurface::~ChamberSurface() = default;
