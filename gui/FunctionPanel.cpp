@@ -49,11 +49,9 @@ void FunctionPanel::setHome(float left, float top, bool collapsed) {
   startCollapsed_ = collapsed;
 }
 
-void FunctionPanel::start(const std::string& chamber, const std::optional<Vec3>& seed,
-                          bool report) {
+void FunctionPanel::start(const std::string& chamber, const std::optional<Vec3>& seed) {
   if (running()) return;
   chamber_ = chamber == "rv" ? 1 : 0;
-  reportOnStdout_ = report;
   progress_.phasesDone = 0;
   progress_.cancel = false;
   surfacesBuilt_ = 0;
@@ -69,6 +67,7 @@ void FunctionPanel::run(std::string chamber, std::optional<Vec3> seed, BloodPool
   const auto begin = std::chrono::steady_clock::now();
   Outcome out;
   out.chamber = chamber;
+  out.automatic = !seed;
   try {
     if (!seed) seed = ChamberSeedFinder(series_.phase(0).volume).seed(chamber);
     if (!seed) throw std::invalid_argument("no " + chamber + " chamber found: give a seed");
@@ -102,7 +101,7 @@ void FunctionPanel::finish() {
   }
   if (!done) return;
   worker_.join();
-  if (reportOnStdout_) report(*done);
+  report(*done);
   if (!done->error.empty()) {
     status_ = done->error;
     return;
@@ -131,7 +130,9 @@ void FunctionPanel::report(const Outcome& o) const {
   std::cout << std::setprecision(12) << "function: " << o.chamber
             << " phases=" << f.volumesMl.size() << " edv_ml=" << f.edvMl << " esv_ml=" << f.esvMl
             << " sv_ml=" << f.svMl << " ef=" << f.ef << " ef_fit=" << f.efFit
-            << " threshold_hu=" << f.thresholdHu << " surfaces=" << o.surfaces.size() << std::endl;
+            << " threshold_hu=" << f.thresholdHu << " seed_mm=" << f.seedMm[0] << "," << f.seedMm[1]
+            << "," << f.seedMm[2] << " seed=" << (o.automatic ? "automatic" : "given")
+            << " surfaces=" << o.surfaces.size() << std::endl;
 }
 
 bool FunctionPanel::mouseDown(MprView& view, ImVec2 screen, int button, int) {

@@ -38,9 +38,9 @@ class FunctionPanel : public MprTool {
   FunctionPanel& operator=(const FunctionPanel&) = delete;
 
   void setHome(float left, float top, bool collapsed);
-  // Starts measuring `chamber` ("lv" | "rv") from `seed` (nothing: automatic). With `report`, the
-  // result goes to stdout as one "function: ..." line (the viewer's --function option).
-  void start(const std::string& chamber, const std::optional<Vec3>& seed, bool report = false);
+  // Starts measuring `chamber` ("lv" | "rv") from `seed` (nothing: automatic). Every finished
+  // measurement is also printed on stdout as one "function: ..." line (for scripts and tests).
+  void start(const std::string& chamber, const std::optional<Vec3>& seed);
   bool running() const { return worker_.joinable(); }
   // Per frame, before the 3D render: takes a finished measurement and shows `shownPhase`.
   void update(std::size_t shownPhase);
@@ -57,6 +57,7 @@ class FunctionPanel : public MprTool {
  private:
   struct Outcome {
     std::string chamber;
+    bool automatic = false;
     ChamberFunction function;
     std::vector<vtkSmartPointer<vtkPolyData>> surfaces;
     std::string error;  // non-empty: failed (or cancelled)
@@ -90,7 +91,6 @@ class FunctionPanel : public MprTool {
   std::atomic<std::size_t> surfacesBuilt_{0};
   std::mutex mutex_;
   std::optional<Outcome> finished_;
-  bool reportOnStdout_ = false;
 
   std::optional<Outcome> result_;
   std::string status_;

@@ -78,7 +78,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
   const float panelsLeft = options.layout != "single" ? layout_.rect3dMin().x : 0;
   functionPanel_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 68, true);
   tfEditor_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 96, true);
-  if (!options.function.empty()) functionPanel_->start(options.function, std::nullopt, true);
+  if (!options.function.empty()) functionPanel_->start(options.function, std::nullopt);
   if (options.script)
     script_ = std::make_unique<ScriptPlayer>(
         *options.script, window_,

@@ -2,14 +2,22 @@
 // the function panel and the transfer-function editor, measures the LV of a small phantom on the
 // panel's background thread while the heart beats, and prints the result, which must be
 // `cardio4d function --json`'s on the same input (the same segmentation, run from the window).
-// The window stays open past --exit-after-seconds until the measurement is done.
+// The window stays open past --exit-after-seconds until the measurement is done. Driven by
+// --script (gui/ScriptPlayer): a seed picked by a click in the axial view measures as
+// `function --seed` does at that point, and the transfer-function editor's drags, right click
+// and save write the edited function. The scripts' pixel positions are those of the panels'
+// controls with the 2x2 layout (the panels open collapsed in the 3D view's top-left corner).
+// The scripted runs pause the cine (space) and use SOFTRC, which raycasts only when something
+// changed: under llvmpipe a script then takes seconds instead of a minute.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/TransferFunctionFile.h"
 #include "support/CliRun.h"
 
 namespace cardio {
@@ -57,6 +65,67 @@ TEST(ViewFunction, ThePanelMeasuresTheLvAsTheFunctionCommandDoes) {
     const double expected = j[key].get<double>();
     EXPECT_NEAR(std::stod(got[key]), expected, 1e-9 * std::abs(expected)) << key;
   }
+}
+
+// Runs cardio4d in `dir` (the editor saves relative to the working folder).
+CliRun cardio4dIn(const TempDir& dir, const std::string& arguments) {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string command = "cd '" + dir.path().string() + "' && '" + CARDIO4D_BINARY + "' " +
+                              arguments + " > '" + out + "' 2> '" + err + "'";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+CliRun script(const TempDir& dir, const std::string& size, const std::string& text) {
+  std::ofstream(dir.file("script.txt")) << "key space\n" << text;
+  return cardio4dIn(dir,
+                    "view " + kInput + " --mapper softrc --size " + size + " --script script.txt");
+}
+
+TEST(ViewFunction, ASeedPickedInAnMprViewMeasuresThere) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  TempDir dir;
+  // 800 x 600: open the function panel, "pick in MPR", click in the LV on the axial view.
+  const CliRun view = script(dir, "800x600",
+                             "wait 200\nclick 422 378\nwait 200\nclick 462 451\nwait 200\n"
+                             "click 215 120\nwait 3000\n");
+  ASSERT_EQ(view.status, 0) << view.err;
+  auto got = lineOf(view.out, "function: lv ");
+  ASSERT_FALSE(got.empty()) << view.out << view.err;
+  EXPECT_EQ(got["seed"], "given");
+  const std::string seed = got["seed_mm"];
+  // On the axial plane through the crosshair (the volume's centre, z = 0).
+  EXPECT_NEAR(std::stod(seed.substr(seed.rfind(',') + 1)), 0.0, 1e-6) << seed;
+  const CliRun cli = cardio4d("function " + kInput + " --seed " + seed + " --json", dir);
+  ASSERT_EQ(cli.status, 0) << cli.err;
+  const nlohmann::json j = nlohmann::json::parse(cli.out);
+  for (const char* key : {"edv_ml", "esv_ml", "ef", "threshold_hu"})
+    EXPECT_NEAR(std::stod(got[key]), j[key].get<double>(), 1e-9 * std::abs(j[key].get<double>()))
+        << key;
+  EXPECT_NEAR(j["edv_ml"].get<double>(), 121.6, 1.0);  // the phantom's LV at end-diastole
+}
+
+TEST(ViewFunction, TheTransferFunctionEditorEditsAndSaves) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  TempDir dir;
+  // 1000 x 800: open the editor (HU -300..1200 across 420 px from x = 520; opacity 0..1 over y
+  // 695..545), right click the cardiac preset's 300 HU point (688, 642.5), drag its 220 HU point
+  // (665.6, 689) to (680, 620): 271 HU at 0.5; save.
+  const CliRun view = script(dir, "1000x800",
+                             "wait 200\nclick 522 506\nwait 300\nclick 688 642 right\n"
+                             "wait 100\ndrag 666 689 680 620 left 2\nwait 100\nclick 850 761\n"
+                             "wait 300\n");
+  ASSERT_EQ(view.status, 0) << view.err;
+  const TransferFunction saved = TransferFunctionFile::load(dir.file("transfer-function.json"));
+  const auto& nodes = saved.opacityNodes();
+  ASSERT_EQ(nodes.size(), 6u);  // the preset's 7, less one
+  const double hu[] = {-1024, 60, 110, 271, 500, 3071};
+  const double opacity[] = {0, 0, 0.02, 0.5, 0.6, 0.8};
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    EXPECT_NEAR(nodes[i].hu, hu[i], 1.0) << i;
+    EXPECT_NEAR(nodes[i].value[0], opacity[i], 0.01) << i;
+  }
+  EXPECT_EQ(saved.colorNodes().size(), 6u);
 }
 
 TEST(ViewFunction, BadFunctionOptionsExitWithStatus2) {
