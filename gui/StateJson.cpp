@@ -27,6 +27,7 @@ void writeStateJson(const std::string& path, const Layout& layout) {
   j["rotation"] = s.rotation;
   j["window"] = s.window;
   j["level"] = s.level;
+  j["slice_step_mm"] = layout.sliceStepMm();
   j["views"] = nlohmann::ordered_json::array();
   for (const MprViewState& vs : s.views) {
     const MprView& v = *layout.view(vs.name);
@@ -36,7 +37,8 @@ void writeStateJson(const std::string& path, const Layout& layout) {
                           {"zoom", vs.zoom},
                           {"rect", {v.rectMin().x, v.rectMin().y, v.rectMax().x, v.rectMax().y}},
                           {"plane", planeJson(v.plane())},
-                          {"phase", v.shownPhase()}});
+                          {"phase", v.shownPhase()},
+                          {"reslice_ms", v.lastResliceMs()}});
   }
   const ProbeReading& p = layout.probe();
   j["probe"] = {{"valid", p.valid}, {"view", p.view},   {"hu", p.hu},      {"inside", p.inside},

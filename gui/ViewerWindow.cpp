@@ -442,7 +442,8 @@ int ViewerWindow::run() {
   if (gating_) gating_->start();
   const auto begin = CineClock::Clock::now();
   auto last = begin;
-  for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {
+  int frame = 0;
+  for (; !glfwWindowShouldClose(window_); ++frame) {
     if (exitAfterFrames_ > 0 && frame >= exitAfterFrames_) break;
     glfwPollEvents();
     const auto now = CineClock::Clock::now();
@@ -458,8 +459,21 @@ int ViewerWindow::run() {
     smoothedFrameSeconds_ =
         smoothedFrameSeconds_ > 0.0 ? 0.9 * smoothedFrameSeconds_ + 0.1 * seconds : seconds;
     drawFrame(now, timeUp || scriptDone || (exitAfterFrames_ > 0 && frame + 1 == exitAfterFrames_));
-    if (timeUp || scriptDone) break;
+    if (frame == 0) firstDrawn_ = CineClock::Clock::now();
+    if (timeUp || scriptDone) {
+      ++frame;
+      break;
+    }
   }
+  // The frame rate the window reached, for scripts (the panel shows it smoothed); the first
+  // frame, which makes the phases resident, left out of the rate.
+  const auto end = CineClock::Clock::now();
+  std::cout << "view: " << frame << " frames in "
+            << std::chrono::duration<double>(end - begin).count() << " s";
+  if (frame > 2)
+    std::cout << ", " << (frame - 1) / std::chrono::duration<double>(end - firstDrawn_).count()
+              << " frames/s after the first";
+  std::cout << "\n";
   if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
   return 0;
 }
