@@ -253,7 +253,10 @@ void FunctionPanel::drawResult(double cardiacFraction) {
 void FunctionPanel::draw(double cardiacFraction) {
   ImGui::SetNextWindowPos(ImVec2(home_[0], home_[1]), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowCollapsed(startCollapsed_, ImGuiCond_FirstUseEver);
-  ImGui::Begin("function", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  if (!ImGui::Begin("function", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();  // collapsed
+    return;
+  }
   ImGui::SetNextItemWidth(80);
   ImGui::Combo("chamber", &chamber_, "LV\0RV\0");
   drawSeed();

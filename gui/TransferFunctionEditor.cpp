@@ -35,7 +35,7 @@ ImU32 colourOf(const Rgb& c, float alpha = 1.0f) {
 }  // namespace
 
 TransferFunctionEditor::TransferFunctionEditor(const PhaseSeries& series)
-    : histogram_(series, 4096, -1024, 3072),
+    : series_(series),
       edit_(transferFunctionPreset("cardiac")),
       presets_(transferFunctionPresetNames()) {}
 
@@ -67,13 +67,13 @@ double TransferFunctionEditor::huOf(float x, ImVec2 p0, ImVec2 size) const {
 
 void TransferFunctionEditor::drawHistogram(ImDrawList* dl, ImVec2 p0, ImVec2 size) const {
   // Per pixel column the voxels whose HU falls under it, on a log scale.
-  const auto& counts = histogram_.counts();
+  const auto& counts = histogram_->counts();
   std::vector<double> column(static_cast<std::size_t>(size.x), 0.0);
   for (std::size_t x = 0; x < column.size(); ++x) {
     const double a = huOf(p0.x + x, p0, size), b = huOf(p0.x + x + 1, p0, size);
-    const long lo = std::max(0L, static_cast<long>(std::floor(a - histogram_.huMin())));
+    const long lo = std::max(0L, static_cast<long>(std::floor(a - histogram_->huMin())));
     const long hi = std::min(static_cast<long>(counts.size()),
-                             static_cast<long>(std::floor(b - histogram_.huMin())) + 1);
+                             static_cast<long>(std::floor(b - histogram_->huMin())) + 1);
     for (long bin = lo; bin < hi; ++bin) column[x] += counts[static_cast<std::size_t>(bin)];
   }
   const double top = std::log1p(*std::max_element(column.begin(), column.end()));
@@ -273,7 +273,11 @@ void TransferFunctionEditor::draw(CardiacScene& scene) {
   }
   ImGui::SetNextWindowPos(ImVec2(home_[0], home_[1]), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowCollapsed(startCollapsed_, ImGuiCond_FirstUseEver);
-  ImGui::Begin("transfer function", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  if (!ImGui::Begin("transfer function", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return;
+  }
+  if (!histogram_) histogram_.emplace(series_, 4096, -1024, 3072);
   drawPresets(scene);
   drawCurve(scene);
   drawColorBar(scene);

@@ -1,13 +1,15 @@
 #pragma once
 // The transfer-function editor: the study's HU histogram (log counts, computed once) behind the
-// opacity curve, whose points drag (double click adds one, right click removes one), a colour
-// bar whose stops drag the same way and recolour (ImGui::ColorEdit3 on the selected stop), a
-// preset picker, and load / save as the JSON of data/presets (a path field). Every change goes
-// to the scene at once (CardiacScene::setTransferFunction: the renderer rebuilds its transfer
-// tables at the next frame, no volume is uploaded), so the heart beats on while it is edited.
-// A change made elsewhere (the main panel's preset) is picked up.
+// opacity curve (computed when the panel is first opened), whose points drag (double click adds
+// one, right click removes one), a colour bar whose stops drag the same way and recolour
+// (ImGui::ColorEdit3 on the selected stop), a preset picker, and load / save as the JSON of
+// data/presets (a path field). Every change goes to the scene at once
+// (CardiacScene::setTransferFunction: the renderer rebuilds its transfer tables at the next frame,
+// no volume is uploaded), so the heart beats on while it is edited. A change made elsewhere (the
+// main panel's preset) is picked up.
 #include <imgui.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +37,10 @@ class TransferFunctionEditor {
   double huOf(float x, ImVec2 p0, ImVec2 size) const;
   void say(const std::string& message, bool error);
 
-  HuHistogram histogram_;  // 1 HU bins over the renderer's -1024..3071 HU
+  const PhaseSeries& series_;
+  // 1 HU bins over the renderer's -1024..3071 HU, computed when the panel is first opened (a
+  // pass over every voxel of every phase: about a second for ten 512 x 512 x 256 phases).
+  std::optional<HuHistogram> histogram_;
   TransferFunctionEdit edit_;
   std::vector<std::string> presets_;
   float range_[2] = {-300.0f, 1200.0f};  // the HU shown across the curve

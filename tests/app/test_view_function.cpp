@@ -11,6 +11,7 @@
 // changed: under llvmpipe a script then takes seconds instead of a minute.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -76,26 +77,52 @@ CliRun cardio4dIn(const TempDir& dir, const std::string& arguments) {
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
-CliRun script(const TempDir& dir, const std::string& size, const std::string& text) {
+// A window of the 2x2 layout, and its 3D view's top-left corner, where the panels open: the
+// views share the height above the layout's status strip.
+struct Window {
+  int width, height;
+  static constexpr double kStatusStripPx = 20;
+  double cornerX() const { return width / 2.0; }
+  double cornerY() const { return (height - kStatusStripPx) / 2; }
+  // "X Y" of a point given from the corner.
+  std::string at(double dx, double dy) const {
+    std::ostringstream s;
+    s << cornerX() + dx << ' ' << cornerY() + dy;
+    return s.str();
+  }
+};
+
+CliRun script(const TempDir& dir, const Window& w, const std::string& text) {
   std::ofstream(dir.file("script.txt")) << "key space\n" << text;
-  return cardio4dIn(dir,
-                    "view " + kInput + " --mapper softrc --size " + size + " --script script.txt");
+  return cardio4dIn(dir, "view " + kInput + " --mapper softrc --size " + std::to_string(w.width) +
+                             "x" + std::to_string(w.height) + " --script script.txt");
 }
 
 TEST(ViewFunction, ASeedPickedInAnMprViewMeasuresThere) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir;
-  // 800 x 600: open the function panel, "pick in MPR", click in the LV on the axial view.
-  const CliRun view = script(dir, "800x600",
-                             "wait 200\nclick 422 378\nwait 200\nclick 462 451\nwait 200\n"
-                             "click 215 120\nwait 3000\n");
+  // Open the function panel (its arrow), "pick in MPR", then click in the LV on the axial view
+  // (the top-left view, 200 mm high: 10 mm to the patient's left of its centre, screen right,
+  // and 20 mm anterior, screen up).
+  const Window w{800, 600};
+  const double ax = w.cornerX() / 2, ay = w.cornerY() / 2, pxPerMm = w.cornerY() / 200;
+  std::ostringstream pick;
+  pick << ax + 10 * pxPerMm << ' ' << ay - 20 * pxPerMm;
+  const CliRun view =
+      script(dir, w,
+             "wait 200\nclick " + w.at(22, 78) + "\nwait 200\nclick " + w.at(62, 151) +
+                 "\nwait 200\nclick " + pick.str() + "\nwait 3000\n");
   ASSERT_EQ(view.status, 0) << view.err;
   auto got = lineOf(view.out, "function: lv ");
   ASSERT_FALSE(got.empty()) << view.out << view.err;
   EXPECT_EQ(got["seed"], "given");
   const std::string seed = got["seed_mm"];
-  // On the axial plane through the crosshair (the volume's centre, z = 0).
-  EXPECT_NEAR(std::stod(seed.substr(seed.rfind(',') + 1)), 0.0, 1e-6) << seed;
+  // Where the click was, on the axial plane through the crosshair (the volume's centre).
+  double x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(seed.c_str(), "%lf,%lf,%lf", &x, &y, &z), 3) << seed;
+  EXPECT_NEAR(x, 10, 1.0) << seed;
+  EXPECT_NEAR(y, -20, 1.0) << seed;
+  EXPECT_NEAR(z, 0, 1e-6) << seed;
   const CliRun cli = cardio4d("function " + kInput + " --seed " + seed + " --json", dir);
   ASSERT_EQ(cli.status, 0) << cli.err;
   const nlohmann::json j = nlohmann::json::parse(cli.out);
@@ -108,13 +135,16 @@ TEST(ViewFunction, ASeedPickedInAnMprViewMeasuresThere) {
 TEST(ViewFunction, TheTransferFunctionEditorEditsAndSaves) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir;
-  // 1000 x 800: open the editor (HU -300..1200 across 420 px from x = 520; opacity 0..1 over y
-  // 695..545), right click the cardiac preset's 300 HU point (688, 642.5), drag its 220 HU point
-  // (665.6, 689) to (680, 620): 271 HU at 0.5; save.
-  const CliRun view = script(dir, "1000x800",
-                             "wait 200\nclick 522 506\nwait 300\nclick 688 642 right\n"
-                             "wait 100\ndrag 666 689 680 620 left 2\nwait 100\nclick 850 761\n"
-                             "wait 300\n");
+  // Open the editor (its arrow). Its curve spans HU -300..1200 across 420 px from corner + 20
+  // and opacity 0..1 over corner + 295 .. + 145. Right click the cardiac preset's 300 HU point
+  // (168 px, 0.35), drag its 220 HU point (145.6 px, 0.04) to (160 px, 0.5): 271 HU at 0.5;
+  // save.
+  const Window w{1000, 800};
+  const CliRun view =
+      script(dir, w,
+             "wait 200\nclick " + w.at(22, 106) + "\nwait 300\nclick " + w.at(188, 242.5) +
+                 " right\nwait 100\ndrag " + w.at(166, 289) + " " + w.at(180, 220) +
+                 " left 2\nwait 100\nclick " + w.at(350, 361) + "\nwait 300\n");
   ASSERT_EQ(view.status, 0) << view.err;
   const TransferFunction saved = TransferFunctionFile::load(dir.file("transfer-function.json"));
   const auto& nodes = saved.opacityNodes();
