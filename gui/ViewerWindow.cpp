@@ -72,12 +72,20 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
   initImGui();
   outlines_ = std::make_unique<PlaneOutlines>(scene_.renderer(), layout_.views());
   placePanels(options);
+  // Cardiac function and the transfer-function editor.
+  functionPanel_ = std::make_unique<FunctionPanel>(scene_.series(), scene_.renderer());
+  layout_.addTool(functionPanel_.get());
+  tfEditor_ = std::make_unique<TransferFunctionEditor>(scene_.series());
+  const float panelsLeft = options.layout != "single" ? layout_.rect3dMin().x : 0;
+  functionPanel_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 68, true);
+  tfEditor_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 96, true);
+  if (!options.function.empty()) functionPanel_->start(options.function, std::nullopt);
   // Measurements and the workspace: restored now, saved as they change.
   study_ = std::make_unique<StudyWorkspace>(scene_, layout_, options.study, options.workspace);
   // Its panel below the other two, collapsed in the 3D view's corner (placePanels).
   const bool views = options.layout != "single";
   study_->setHome((views ? layout_.rect3dMin().x : 0) + 12,
-                  (views ? layout_.rect3dMin().y : 0) + 68, true);
+                  (views ? layout_.rect3dMin().y : 0) + 124, true);
   study_->restore(clock_, CineClock::Clock::now());
   if (options.script)
     script_ = std::make_unique<ScriptPlayer>(
@@ -95,6 +103,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
 
 ViewerWindow::~ViewerWindow() {
   outlines_.reset();
+  functionPanel_.reset();  // joins its worker; its surface leaves the renderer with the context
   layout_.releaseTextures();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
@@ -310,6 +319,8 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
   mprPanel_.draw(layout_, *outlines_);
   study_->drawPanel();
+  functionPanel_->draw(scene_.cardiacTime());
+  tfEditor_->draw(scene_);
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   exportPanel_.draw(clock_, scene_, now);
   ImGui::Render();
@@ -375,6 +386,7 @@ void ViewerWindow::renderViews() {
   layout_.update({scene_.cardiacTime(), scene_.temporalInterpolation(), scene_.shownPhase()});
   study_->frame(clock_, CineClock::Clock::now());  // ROI statistics of this frame, autosave
   outlines_->update();
+  functionPanel_->update(scene_.shownPhase());
   if (!layout_.show3d()) return;
   stereoDisplay_->render();
   exportPanel_.afterSceneRender(scene_);  // the 3D view, before the panels cover it
@@ -452,8 +464,10 @@ int ViewerWindow::run() {
     const auto now = CineClock::Clock::now();
     if (script_) script_->step(now);
     const bool scriptDone = script_ && script_->done();
+    // A --function measurement under way holds the window open past --exit-after-seconds.
     const bool timeUp = exitAfterSeconds_ > 0 &&
-                        std::chrono::duration<double>(now - begin).count() >= exitAfterSeconds_;
+                        std::chrono::duration<double>(now - begin).count() >= exitAfterSeconds_ &&
+                        !functionPanel_->running();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
     // Exponential smoothing over roughly the last ten frames.

@@ -15,10 +15,12 @@
 
 #include "CameraControl.h"
 #include "EcgPanel.h"
+#include "FunctionPanel.h"
 #include "Layout.h"
 #include "MprPanel.h"
 #include "ExportPanel.h"
 #include "StereoDisplay.h"
+#include "TransferFunctionEditor.h"
 #include "ViewerPanel.h"
 #include "core/CineClock.h"
 
@@ -57,6 +59,10 @@ struct ViewerWindowOptions {
   // path or the phantom spec) and its workspace file ("": none, nothing restored or saved).
   std::string study;
   std::string workspace;
+  // Cardiac function (view --function lv|rv): the function panel measures that chamber from an
+  // automatic seed as the window opens, and prints the result on stdout ("function: ...");
+  // exitAfterSeconds waits for it.
+  std::string function;
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -144,6 +150,9 @@ class ViewerWindow {
   std::string screenshotAtEnd_, stateJson_;
   CineClock::Clock::time_point firstDrawn_{};  // when the first frame was drawn
   std::unique_ptr<StudyWorkspace> study_;  // measurements and the workspace file
+  // Cardiac function and the transfer-function editor (docs/FUNCTION.md, docs/TF-EDITOR.md).
+  std::unique_ptr<FunctionPanel> functionPanel_;
+  std::unique_ptr<TransferFunctionEditor> tfEditor_;
 };
 
 }  // namespace cardio

@@ -34,6 +34,7 @@ constexpr const char* usage =
     "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
     "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
     "                     [--workspace FILE]\n"
+    "                     [--function lv|rv]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -65,6 +66,10 @@ constexpr const char* usage =
     "  --state-json FILE  on closing: the layout, planes, window/level and HU probe as JSON\n"
     "  --workspace FILE  the workspace to restore and save (default: the study's own,\n"
     "               $XDG_STATE_HOME/cardio4d/workspaces/KEY.json; docs/MEASUREMENTS.md)\n"
+    "  --function   lv|rv: the function panel measures that chamber from an automatic seed as\n"
+    "               the window opens (in the background) and prints 'function: ...' with EDV,\n"
+    "               ESV, SV and EF on stdout when done (docs/FUNCTION.md); --exit-after-seconds\n"
+    "               waits for it\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
@@ -128,7 +133,7 @@ int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
                   "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
-                  "screenshot-at-end", "state-json", "workspace"},
+                  "screenshot-at-end", "state-json", "workspace", "function"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -180,6 +185,11 @@ int runView(const std::vector<std::string>& argv) {
   window.study = studyName(input);
   window.workspace = args.has("workspace") ? *args.value("workspace")
                                            : WorkspaceFile::defaultPath(window.study).string();
+  window.function = args.value("function", "");
+  if (!window.function.empty() && window.function != "lv" && window.function != "rv")
+    throw UsageError("option --function expects lv or rv, got '" + window.function + "'");
+  if (args.has("headless") && args.has("function"))
+    throw UsageError("--function measures in the window: not with --headless");
   if (args.has("exit-after-seconds")) {
     window.exitAfterSeconds = args.number("exit-after-seconds", 0);
     if (!(window.exitAfterSeconds > 0))
@@ -189,6 +199,9 @@ int runView(const std::vector<std::string>& argv) {
     throw UsageError("--script and --state-json drive the window: not with --headless");
 #else
   if (args.has("script")) throw UsageError("--script needs the window, and this build has none");
+  if (args.has("function"))
+    throw UsageError(
+        "--function needs the window, and this build has none (use cardio4d function)");
   if (args.has("ecg")) throw UsageError("--ecg needs the window, and this build has none");
   if (!args.has("headless")) std::cerr << "view: built without the window: rendering headless\n";
 #endif
