@@ -149,7 +149,7 @@ class ViewerWindow {
   std::string scriptScreenshot_;  // asked for by the script this frame
   std::string screenshotAtEnd_, stateJson_;
   CineClock::Clock::time_point firstDrawn_{};  // when the first frame was drawn
-  std::unique_ptr<StudyWorkspace> study_;  // measurements and the workspace file
+  std::unique_ptr<StudyWorkspace> study_;      // measurements and the workspace file
   // Cardiac function and the transfer-function editor (docs/FUNCTION.md, docs/TF-EDITOR.md).
   std::unique_ptr<FunctionPanel> functionPanel_;
   std::unique_ptr<TransferFunctionEditor> tfEditor_;
