@@ -22,22 +22,6 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0) {
   return text;
 }
 
-const char* kindName(MeasurementKind kind) {
-  switch (kind) {
-    case MeasurementKind::Distance:
-      return "distance";
-    case MeasurementKind::Angle:
-      return "angle";
-    case MeasurementKind::Ellipse:
-      return "ellipse";
-    case MeasurementKind::Polygon:
-      return "polygon";
-    case MeasurementKind::Point:
-      return "point";
-  }
-  return "?";
-}
-
 }  // namespace
 
 MeasurementPanel::MeasurementPanel(MeasurementSet& set, MeasurementTool& tool)
@@ -108,7 +92,7 @@ std::string MeasurementPanel::label(const Measurement& m) const {
 
 void MeasurementPanel::printSummary(std::ostream& out) const {
   for (const Measurement& m : set_.all()) {
-    out << "measurement: #" << m.id << " " << kindName(m.kind) << " ";
+    out << "measurement: #" << m.id << " " << measurementKindName(m.kind) << " ";
     if (isRoi(m.kind)) {
       const RoiStatistics* s = statistics(m.id);
       out << "area " << roiAreaMm2(m) << " mm2";
@@ -215,8 +199,9 @@ void MeasurementPanel::drawList() {
     } catch (const std::invalid_argument& e) {
       value = e.what();
     }
-    const std::string row = "#" + std::to_string(m.id) + " " + kindName(m.kind) + " " + value +
-                            "  [" + (m.phase ? "phase " + std::to_string(*m.phase) : "all phases") +
+    const std::string row = "#" + std::to_string(m.id) + " " + measurementKindName(m.kind) + " " +
+                            value + "  [" +
+                            (m.phase ? "phase " + std::to_string(*m.phase) : "all phases") +
                             (m.view.empty() ? "" : ", " + m.view) + "]";
     if (ImGui::Selectable(row.c_str(), m.id == tool_.selected())) tool_.setSelected(m.id);
   }

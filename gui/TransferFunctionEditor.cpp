@@ -15,18 +15,6 @@ namespace {
 constexpr float kCurveWidth = 420, kCurveHeight = 150, kBarHeight = 20, kStopHeight = 10;
 constexpr float kPickPx = 7;
 
-bool sameNodes(const TransferFunction& a, const TransferFunction& b) {
-  auto same = [](const std::vector<TransferFunction::Node>& x,
-                 const std::vector<TransferFunction::Node>& y) {
-    if (x.size() != y.size()) return false;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if (x[i].hu != y[i].hu || x[i].value != y[i].value) return false;
-    return true;
-  };
-  return a.unitDistanceMm() == b.unitDistanceMm() && same(a.opacityNodes(), b.opacityNodes()) &&
-         same(a.colorNodes(), b.colorNodes());
-}
-
 ImU32 colourOf(const Rgb& c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(
       ImVec4(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), alpha));
@@ -266,7 +254,7 @@ void TransferFunctionEditor::drawFiles(CardiacScene& scene) {
 
 void TransferFunctionEditor::draw(CardiacScene& scene) {
   // Changed elsewhere (the main panel's preset): edit that one.
-  if (!sameNodes(scene.transferFunction(), edit_.transferFunction())) {
+  if (!(scene.transferFunction() == edit_.transferFunction())) {
     edit_ = TransferFunctionEdit(scene.transferFunction());
     point_ = stop_ = -1;
     draggingPoint_ = draggingStop_ = false;

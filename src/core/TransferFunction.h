@@ -48,7 +48,12 @@ class TransferFunction {
   struct Node {
     double hu;
     std::array<double, 3> value;
+    bool operator==(const Node& o) const { return hu == o.hu && value == o.value; }
   };
+  // The same function: equal nodes and unit distance (the revision counter does not count).
+  bool operator==(const TransferFunction& o) const {
+    return unitDistanceMm_ == o.unitDistanceMm_ && color_ == o.color_ && opacity_ == o.opacity_;
+  }
   const std::vector<Node>& colorNodes() const { return color_; }
   const std::vector<Node>& opacityNodes() const { return opacity_; }
 

@@ -236,20 +236,6 @@ void validateMeasurements(const Workspace& ws) {
   }
 }
 
-bool sameTransferFunction(const std::optional<TransferFunction>& a,
-                          const std::optional<TransferFunction>& b) {
-  if (!a || !b) return !a && !b;
-  auto same = [](const std::vector<TransferFunction::Node>& x,
-                 const std::vector<TransferFunction::Node>& y) {
-    if (x.size() != y.size()) return false;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if (x[i].hu != y[i].hu || x[i].value != y[i].value) return false;
-    return true;
-  };
-  return a->unitDistanceMm() == b->unitDistanceMm() && same(a->colorNodes(), b->colorNodes()) &&
-         same(a->opacityNodes(), b->opacityNodes());
-}
-
 }  // namespace
 
 WorkspaceFieldError::WorkspaceFieldError(const std::string& field, const std::string& problem)
@@ -339,10 +325,10 @@ Workspace Workspace::fromJson(const std::string& textIn) {
 bool Workspace::operator==(const Workspace& o) const {
   return study == o.study && layout == o.layout && maximised == o.maximised &&
          crosshair == o.crosshair && rotation == o.rotation && window == o.window &&
-         level == o.level && views == o.views &&
-         sameTransferFunction(transferFunction, o.transferFunction) && camera == o.camera &&
-         phase == o.phase && cardiacTime == o.cardiacTime && playing == o.playing &&
-         measurements == o.measurements && nextMeasurementId == o.nextMeasurementId;
+         level == o.level && views == o.views && transferFunction == o.transferFunction &&
+         camera == o.camera && phase == o.phase && cardiacTime == o.cardiacTime &&
+         playing == o.playing && measurements == o.measurements &&
+         nextMeasurementId == o.nextMeasurementId;
 }
 
 }  // namespace cardio

@@ -19,6 +19,7 @@
 #include "core/PhaseSeries.h"
 #include "render/CardiacScene.h"
 #include "render/SharedXDisplay.h"
+#include "support/WindowRgb.h"
 #include "render/vtkCardiacRaycastMapper.h"
 #include "io/PresetLibrary.h"
 
@@ -332,17 +333,7 @@ struct SceneWindow {
   }
   ~SceneWindow() { window->RemoveRenderer(scene.renderer()); }
 
-  std::vector<unsigned char> rgb() {
-    window->Render();
-    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkUnsignedCharArray* bytes =
-        vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-    return {bytes->GetPointer(0), bytes->GetPointer(0) + bytes->GetNumberOfValues()};
-  }
+  std::vector<unsigned char> rgb() { return renderedRgb(window); }
 };
 
 // Three phases of the ball (radius 13, 6, 9.5 mm at 0, 40, 70 % R-R).

@@ -28,6 +28,7 @@
 #include "render/CardiacScene.h"
 #include "render/ChamberSurface.h"
 #include "render/SharedXDisplay.h"
+#include "support/WindowRgb.h"
 #include "render/vtkCardiacRaycastMapper.h"
 
 namespace cardio {
@@ -51,17 +52,7 @@ struct Window {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin)
         .count();
   }
-  std::vector<unsigned char> rgb() {
-    window->Render();
-    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto* bytes =
-        vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-    return {bytes->GetPointer(0), bytes->GetPointer(0) + bytes->GetNumberOfValues()};
-  }
+  std::vector<unsigned char> rgb() { return renderedRgb(window); }
 };
 
 const PhaseSeries& phantom() {
