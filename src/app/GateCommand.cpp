@@ -15,6 +15,7 @@
 #include "ecg/GateScenario.h"
 #include "ecg/GateSimulation.h"
 #include "ecg/SyncError.h"
+#include "core/Median.h"
 #include "io/EcgRecordLoader.h"
 #include "bench/BenchmarkPlot.h"
 
@@ -104,6 +105,19 @@ void writePlot(const EcgSignal& ecg, const std::vector<GateFrame>& frames, Gatin
   writeBenchmarkPlot({trace, marks, shown, truth}, spec, png);
 }
 
+// The R-R predictor's own error over the scored beats: median and p95 of |predicted - true|.
+nlohmann::json rrPredictionJson(const std::vector<GateSimulation::RrPrediction>& predictions,
+                                double fromS) {
+  std::vector<double> errors;
+  for (const GateSimulation::RrPrediction& p : predictions)
+    if (p.rTimeS >= fromS) errors.push_back(std::abs(p.errorMs));
+  if (errors.empty()) return nlohmann::json::object();
+  std::sort(errors.begin(), errors.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * errors.size()));
+  return {{"rr_prediction_median_ms", median(errors)},
+          {"rr_prediction_p95_ms", errors[std::max<std::size_t>(rank, 1) - 1]}};
+}
+
 nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool interpolated,
                            const std::string& detector, std::size_t phases,
                            const std::string& plot) {
@@ -126,6 +140,7 @@ nlohmann::json runScenario(const GateScenario& scenario, GatingMode mode, bool i
                       {"detector", detector},      {"render_mode", renderModeName(o.renderMode)},
                       {"source", scenario.source}};
   j.update(e.toJson());
+  j.update(rrPredictionJson(simulation.rrPredictions(), simulation.gatedAtS() + kSettleS));
   if (e.pvcDisturbedBeats >= 0) {
     j["pvc_disturbed_beats"] = e.pvcDisturbedBeats;
     j["pvc_disturbed_beats_after_pause"] = e.pvcLaterDisturbedBeats;

@@ -13,6 +13,7 @@ namespace cardio {
 struct DetectedBeat {
   double rTimeS = 0;       // the R peak, on the samples' clock
   double detectedAtS = 0;  // the sample at which the detector decided
+  double qrsWidthS = 0;    // the R wave's width at half height (0: unknown, e.g. a trigger)
   double delayS() const { return detectedAtS - rTimeS; }
 };
 

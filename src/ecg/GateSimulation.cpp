@@ -20,13 +20,18 @@ class BeatFeed {
   BeatFeed(const EcgSignal& ecg, const std::string& detector, double latencyS)
       : ecg_(ecg), detector_(makeBeatDetector(detector, ecg.sampleRateHz)), latencyS_(latencyS) {}
 
-  void advanceTo(double t, GatingClock& clock) {
+  void advanceTo(double t, GatingClock& clock,
+                 std::vector<GateSimulation::RrPrediction>& predictions) {
     std::vector<DetectedBeat> beats;
     for (; next_ < ecg_.millivolts.size() && ecg_.timeOf(next_) <= t; ++next_)
       detector_->push(ecg_.timeOf(next_), ecg_.millivolts[next_], beats);
     queue_.insert(queue_.end(), beats.begin(), beats.end());
     while (!queue_.empty() && queue_.front().detectedAtS + latencyS_ <= t) {
-      clock.onBeat(queue_.front());
+      const DetectedBeat& beat = queue_.front();
+      if (clock.gated() && beat.rTimeS > clock.lastRS())
+        predictions.push_back(
+            {beat.rTimeS, (clock.predictedIntervalS() - (beat.rTimeS - clock.lastRS())) * 1000});
+      clock.onBeat(beat);
       queue_.pop_front();
     }
   }
@@ -60,10 +65,11 @@ std::vector<GateFrame> GateSimulation::run() {
   RenderTimeModel model(0.0297, 0.0492, options_.renderNoise, options_.seed);
   std::optional<StepController> control;
   std::vector<GateFrame> frames;
+  rrPredictions_.clear();
   double now = 0, latencyS = 0, lastPresentS = -1e300;
   const double end = ecg_.durationS();
   while (now < end) {
-    feed.advanceTo(now, clock);
+    feed.advanceTo(now, clock, rrPredictions_);
     if (!clock.gated()) {
       now = feed.nextEventS();
       continue;

@@ -41,11 +41,18 @@ class GateSimulation {
   std::vector<GateFrame> run();
   // When the clock first had an R-R (after run()).
   double gatedAtS() const { return gatedAtS_; }
+  // For each beat that reached a gated clock: its R time and how far the R-R the clock expected
+  // missed the one that came (ms, signed: predicted - true; after run()).
+  struct RrPrediction {
+    double rTimeS, errorMs;
+  };
+  const std::vector<RrPrediction>& rrPredictions() const { return rrPredictions_; }
 
  private:
   const EcgSignal& ecg_;
   GateSimulationOptions options_;
   double gatedAtS_ = 0;
+  std::vector<RrPrediction> rrPredictions_;
 };
 
 }  // namespace cardio

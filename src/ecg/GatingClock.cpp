@@ -17,7 +17,7 @@ void GatingClock::onBeat(const DetectedBeat& beat) {
     const double rr = beat.rTimeS - lastRS_;
     if (!(rr > 0)) return;  // out of order: not a new beat
     lastIntervalS_ = rr;
-    estimator_.addInterval(rr);
+    estimator_.addInterval(rr, beat.qrsWidthS);
   }
   lastRS_ = beat.rTimeS;
   ++beats_;

@@ -44,6 +44,9 @@ class GatingClock {
   // dT in use: the replayed cycle (delayed) or the predicted one (predictive). Needs gated().
   double intervalS() const;
   double phaseBudgetS() const { return intervalS() / options_.phases; }  // dt = dT / N
+  // The R-R expected from the last R on (either mode), and that R. Need gated().
+  double predictedIntervalS() const { return estimator_.predictedS(); }
+  double lastRS() const { return lastRS_; }
   // Delayed mode: the first phase instant R + j dt at or after `earliestS` (past the replay,
   // of the predicted cycle after it).
   // With `framesPerPhase` > 1, the instants between phases too (R + j dt / framesPerPhase).

@@ -88,7 +88,8 @@ double PanTompkinsDetector::rrAverage2() const {
 }
 
 void PanTompkinsDetector::acceptQrs(const Peak& p, double nowS, std::vector<DetectedBeat>& beats) {
-  const double r = locator_.locate(p.t - kRSearchFromS, p.t - kRSearchToS);
+  const RPeakLocator::Peak peak = locator_.locate(p.t - kRSearchFromS, p.t - kRSearchToS);
+  const double r = peak.timeS;
   lastQrsPeakS_ = searchFromS_ = p.t;
   lastQrsSlope_ = p.slope;
   haveSearchBack_ = false;
@@ -112,7 +113,7 @@ void PanTompkinsDetector::acceptQrs(const Peak& p, double nowS, std::vector<Dete
     }
   }
   lastRS_ = r;
-  beats.push_back({r, nowS});
+  beats.push_back({r, nowS, peak.widthS});
 }
 
 void PanTompkinsDetector::classify(const Peak& p, double nowS, std::vector<DetectedBeat>& beats) {

@@ -15,6 +15,14 @@ StepController::StepController(StepLookupTable table, RenderMode mode, double ma
     throw std::invalid_argument("step controller: minimum resolution must be in (0, 1]");
 }
 
+double StepController::fullResolutionS(double step) const {
+  // The last frame measured, scaled to this step as the table's calibration says, and to full
+  // resolution.
+  const double stepRatio =
+      table_.calibratedS(mode_, step) / table_.calibratedS(mode_, measuredStep_);
+  return measuredS_ / (measuredResolution_ * measuredResolution_) * stepRatio;
+}
+
 StepSetting StepController::next(double budgetS) {
   const double tableStep = table_.step(mode_, budgetS);
   // While the resolution is scaled the step stays at the largest: full resolution first.
@@ -23,18 +31,20 @@ StepSetting StepController::next(double budgetS) {
   // Keep the correction where the step can follow it, so that it does not wind up.
   correction_ = last_.step / tableStep;
   last_.targetS = (1 - margin_) * budgetS;
-  // Resolution, where the step cannot do it alone: from the last frame measured, scaled to this
-  // step (as the table's calibration says) and to full resolution (time goes with the pixel
-  // count), the resolution that meets this target. Asking again gives the same answer.
-  const bool atLargestStep = last_.step >= table_.maxStep() * (1 - 1e-9);
   last_.resolution = 1;
-  if (measuredS_ > 0 && atLargestStep) {
-    const double stepRatio =
-        table_.calibratedS(mode_, last_.step) / table_.calibratedS(mode_, measuredStep_);
-    const double fullResolutionS =
-        measuredS_ / (measuredResolution_ * measuredResolution_) * stepRatio;
-    last_.resolution = std::clamp(std::sqrt(last_.targetS / fullResolutionS), minResolution_, 1.0);
+  if (measuredS_ <= 0) return last_;
+  // Where the budget fell faster than the kappa rule follows (a short R-R), a step that the last
+  // frame says would spend more than half the margin (more than the frame-to-frame spread at
+  // the target) goes to the largest at once.
+  if (fullResolutionS(last_.step) > (1 - margin_ / 2) * budgetS) {
+    last_.step = table_.maxStep();
+    correction_ = last_.step / tableStep;
   }
+  // Resolution, where the step cannot do it alone: the resolution that meets this target at
+  // full resolution's time (time goes with the pixel count). Asking again gives the same answer.
+  if (last_.step >= table_.maxStep() * (1 - 1e-9))
+    last_.resolution =
+        std::clamp(std::sqrt(last_.targetS / fullResolutionS(last_.step)), minResolution_, 1.0);
   return last_;
 }
 

@@ -6,7 +6,9 @@
 // step still misses the budget (a CPU rasteriser, a 4K window), a second control scales the
 // render resolution to (t / t~_full)^1/2, t~_full the last frame's time at full resolution
 // (render time goes with the pixel count; for the last frame this is kappa's (1 + kappa)^-1/2),
-// at once for a new budget; resolution is given back before the step is made smaller again. The
+// at once for a new budget; resolution is given back before the step is made smaller again. A
+// step that the last frame says would eat half the margin (the budget fell faster than kappa
+// follows) goes to the largest at once. The
 // target t is the budget less a margin for the frame-to-frame spread of render times.
 #include "ecg/StepLookupTable.h"
 
@@ -31,6 +33,9 @@ class StepController {
   void measured(double renderS);
 
  private:
+  // The time a frame at this step and full resolution takes, from the last one measured.
+  double fullResolutionS(double step) const;
+
   StepLookupTable table_;
   RenderMode mode_;
   double margin_, minResolution_;

@@ -74,11 +74,12 @@ void ThresholdDetector::trigger(const Sample& s, double xi, double nowS,
   }
   if (!inPulse_ || (s.t - lastHighS_ < kHoldS && s.t - pulseStartS_ < kMaxPulseS)) return;
   inPulse_ = false;
-  const double r = locator_.locate(pulseStartS_ - kSearchS, lastHighS_ + kSearchS);
+  const RPeakLocator::Peak peak = locator_.locate(pulseStartS_ - kSearchS, lastHighS_ + kSearchS);
+  const double r = peak.timeS;
   if (r - lastRS_ < refractoryS()) return;
   if (lastRS_ > -1e299) lastRrS_ = r - lastRS_;
   lastRS_ = r;
-  beats.push_back({r, nowS});
+  beats.push_back({r, nowS, peak.widthS});
 }
 
 void ThresholdDetector::push(double timeS, double millivolts, std::vector<DetectedBeat>& beats) {

@@ -76,17 +76,18 @@ TEST(GateSimulation, SinusDelayedMeetsTheTargets) {
   }
 }
 
-TEST(GateSimulation, SinusPredictiveMeetsTheTargetsFrom72AndStaysUnderThePredictionError) {
+TEST(GateSimulation, SinusPredictiveMeetsTheTargetsFrom60AndBeatsTheMeanPredictor) {
   for (const std::string& name : kSinus) {
     const GateRun r = run(name, GatingMode::Predictive);
     EXPECT_EQ(r.error.overBudget, 0u) << name;
     EXPECT_EQ(r.error.skipped, 0u) << name;
     EXPECT_LE(r.error.maxBackwardPhases, 1.0 + 1e-9) << name;
-    // At 40 and 60 bpm the generator's 1 bpm HRV makes the next R-R unknowable to 35 and 15
-    // ms (median): the sync error stays under that, not under the targets.
-    EXPECT_LT(r.error.meanMs, medianPredictionErrorMs(ecgOf(name))) << name;
-    if (name == "sinus-40" || name == "sinus-60") continue;
+    // The sync error stays under what predicting each R-R by the mean of the 8 before errs by
+    // (35 ms median at 40 bpm, 15 at 60): the respiratory swing is followed.
+    EXPECT_LT(r.error.meanMs, 0.5 * medianPredictionErrorMs(ecgOf(name))) << name;
     EXPECT_LE(r.error.meanMs, 10.0) << name;
+    // At 40 bpm a beat spans most of a breath and the p95 target is not met (30 ms).
+    if (name == "sinus-40") continue;
     EXPECT_LE(r.error.p95Ms, 25.0) << name;
   }
 }
@@ -98,6 +99,8 @@ TEST(GateSimulation, RateStepIsFollowedWithinTwoBeats) {
   // Predictive: the R-R estimate follows by the step's second beat (the frames' cardiac
   // times run at the new rate), and no frame runs backwards over a phase.
   const GateRun predictive = run("step-60-90", GatingMode::Predictive);
+  EXPECT_GE(predictive.error.stepSettleBeats, 0);
+  EXPECT_LE(predictive.error.stepSettleBeats, 2) << "only the step's first short beat";
   EXPECT_LE(predictive.error.maxBackwardPhases, 1.0 + 1e-9);
   const std::vector<double>& r = ecgOf("step-60-90").rPeakTimesS;
   const std::size_t first = std::upper_bound(r.begin(), r.end(), 60.0) - r.begin();
@@ -112,11 +115,13 @@ TEST(GateSimulation, RateStepIsFollowedWithinTwoBeats) {
   EXPECT_NEAR(1 / rate, r[first + 3] - r[first + 2], 0.15 * (r[first + 3] - r[first + 2]));
 }
 
-TEST(GateSimulation, PvcDisturbsOnlyItsOwnBeatsNotTheOnesAfter) {
+TEST(GateSimulation, PvcDisturbsOnlyTheBeatItCutsShort) {
   for (const GatingMode mode : {GatingMode::Delayed, GatingMode::Predictive}) {
     const GateRun r = run("pvc-10", mode);
     ASSERT_GE(r.error.pvcDisturbedBeats, 0) << "the scenario has isolated PVCs";
-    EXPECT_LE(r.error.pvcDisturbedBeats, 2) << "the beat it cuts short and its pause at most";
+    // Delayed replays the cycle the PVC cut short; predictive cannot foresee it; the pause is
+    // expected from the wide QRS (2 sinus cycles less the coupling interval).
+    EXPECT_LE(r.error.pvcDisturbedBeats, 1) << "the beat it cuts short at most";
     EXPECT_EQ(r.error.pvcLaterDisturbedBeats, 0) << "the next R-R is not rescaled";
     EXPECT_LE(r.error.maxBackwardPhases, 1.0 + 1e-9);
   }
