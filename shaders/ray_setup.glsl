@@ -53,7 +53,8 @@ vec2 clipToPlanes(vec2 interval, vec3 originWorld, vec3 directionWorld) {
 
 // Depth 1 is the cleared far plane: only drawn geometry cuts the ray.
 float opaqueDistance(vec2 fragCoord, vec2 ndc, vec3 nearWorld, vec3 directionWorld) {
-  float depth = texelFetch(opaqueDepth, ivec2(fragCoord - viewportOrigin), 0).r;
+  // Normalised: the depth is the viewport's, the pixel grid may be a reduced one (nearest).
+  float depth = texture(opaqueDepth, (fragCoord - viewportOrigin) / viewportSize).r;
   if (depth >= 1.0) return 3.4e38;
   return dot(unproject(ndc, 2.0 * depth - 1.0) - nearWorld, directionWorld);
 }

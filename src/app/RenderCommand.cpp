@@ -25,7 +25,7 @@ const char* kUsage =
     "usage: cardio4d render INPUT --out FILE.png|.exr [--phase K | --time T] [--mapper M]\n"
     "                [--step S] [--size WxH] [--view azimuth,elevation,zoom[,parallel]]\n"
     "                [--tf PRESET] [--blend composite|mip|minip] [--ert OPACITY] [--no-jitter]\n"
-    "                [--repeats N] [--nan replace|refuse] [--json]\n"
+    "                [--repeats N] [--nan replace|refuse] [--render-scale S] [--json]\n"
     "                [--voi x0,y0,z0,x1,y1,z1|FRACTION [--multires-n N]\n"
     "                 [--multires-adjust exact|lambda|none] [--lambda L]]\n"
     "                [--stereo OUTPUT [--stereo-preset paper|physical] [--eye-separation MM]\n"
@@ -36,6 +36,9 @@ const char* kUsage =
     "  --time T    cardiac time T, a fraction of R-R in [0, 1): hwrc blends the two phases\n"
     "              bracketing it (temporal interpolation); the other mappers render the\n"
     "              nearer phase and say so on stderr\n"
+    "  --render-scale S  hwrc: cast the rays at S times the resolution per axis, (0, 1],\n"
+    "              and draw them upscaled (linear filtering), as the ECG gating does where\n"
+    "              the largest step misses the frame budget\n"
     "  --nan       NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "              with a warning that counts them) or refuse (the file is not loaded)\n"
     "  --voi B     dynamic multiresolution (hwrc, softrc; paper 3.4): the box B (world mm) or\n"
@@ -145,7 +148,8 @@ int runRender(const std::vector<std::string>& args) {
                      "stereo",
                      "stereo-preset",
                      "eye-separation",
-                     "focal"},
+                     "focal",
+                     "render-scale"},
                     {"json", "no-jitter"});
   if (p.helpRequested()) {
     std::cout << kUsage;
@@ -173,6 +177,9 @@ int runRender(const std::vector<std::string>& args) {
   if (!(request.earlyTermination > 0 && request.earlyTermination <= 1))
     throw UsageError("--ert expects an opacity in (0, 1]");
   request.jitter = !p.has("no-jitter");
+  request.renderScale = p.number("render-scale", 1.0);
+  if (!(request.renderScale > 0 && request.renderScale <= 1))
+    throw UsageError("--render-scale expects a scale in (0, 1]");
   const TransferFunction tf = transferFunctionPreset(p.value("tf", "cardiac"));
   const std::optional<StereoChoice> stereo = parseStereo(p);
   if (stereo) {

@@ -325,6 +325,10 @@ void CardiacScene::setSampleStep(double voxels) { hwrc_->SetSampleStep(voxels); 
 
 double CardiacScene::sampleStep() const { return hwrc_->GetSampleStep(); }
 
+void CardiacScene::setRenderScale(double scale) { hwrc_->SetRenderScale(scale); }
+
+double CardiacScene::renderScale() const { return hwrc_->GetRenderScale(); }
+
 void CardiacScene::setMultiresolution(const std::optional<VoiStepPolicy>& policy) {
   multires_ = policy;
   hwrc_->SetMultiresolution(policy);

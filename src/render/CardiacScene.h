@@ -115,6 +115,10 @@ class CardiacScene {
   // turns (paper 3.7); vtk-gpu and SOFTRC keep their own.
   void setSampleStep(double voxels);
   double sampleStep() const;
+  // HWRC's render resolution per axis, (0, 1], drawn upscaled: the gating's second control,
+  // where the largest step still misses the budget.
+  void setRenderScale(double scale);
+  double renderScale() const;
   // The default view: the heart from left anterior oblique 30, caudal 20 (CameraSetup),
   // filling most of the viewport.
   void resetCamera();

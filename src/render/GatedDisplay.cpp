@@ -16,6 +16,7 @@ constexpr double kSmoothing = 0.3;  // weight of the newest frame in the latency
 constexpr double kCalibrationSteps[] = {2.0, 1.0, 0.5, 0.25};
 constexpr int kCalibrationRepeats = 2;  // per step, after the warm-up frame
 constexpr double kCalibrationCeilingS = 0.5;
+constexpr double kMinResolution = 0.25;  // per axis: a sixteenth of the pixels
 
 double renderTimed(vtkRenderWindow* window) {
   const double start = EcgSource::nowS();
@@ -32,6 +33,7 @@ GatedDisplay::GatedDisplay(CardiacScene& scene, LiveGating& gating)
 double GatedDisplay::budgetS() const { return gating_.phaseBudgetS() / kFramesPerPhase; }
 
 void GatedDisplay::calibrate(vtkRenderWindow* window) {
+  scene_.setRenderScale(1.0);
   // Least squares of t against x = 1 / step.
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   int steps = 0;
@@ -57,7 +59,7 @@ void GatedDisplay::calibrate(vtkRenderWindow* window) {
   const RenderTimeModel model(calibration_.perFrameS, calibration_.perStepS, 0);
   const auto renderTime = [model](RenderMode, double step) { return model.expectedS(step); };
   control_.emplace(StepLookupTable::calibrate(renderTime, budgetS(), 20), RenderMode::Mono, 0.12,
-                   1.0);
+                   kMinResolution);
   latencyS_ = model.expectedS(scene_.sampleStep());
 }
 
@@ -71,10 +73,13 @@ GateFrame GatedDisplay::begin(double nowS) {
   frame.step = setting_.step;
   frame.resolution = setting_.resolution;
   scene_.setSampleStep(setting_.step);
+  scene_.setRenderScale(setting_.resolution);
   frame.shown = gating_.present(nowS + latencyS_);
   scene_.showCardiacTime(frame.shown.fraction);
   return frame;
 }
+
+void GatedDisplay::paused() { scene_.setRenderScale(1.0); }
 
 void GatedDisplay::end(GateFrame& frame, double renderedS, double presentedS) {
   frame.presentS = presentedS;

@@ -3,9 +3,10 @@
 // takes the step the StepController picks for the frame's budget from a StepLookupTable
 // calibrated by a short render calibration, and shows the cardiac time at the instant the frame
 // will be on screen (its start plus the measured frame latency: render and swap, each bounded
-// by glFinish). The caller renders and presents between begin() and end(). Only the step is
-// controlled here: the resolution control of StepController is off (the viewer has no
-// upscaled low-resolution path), so on a slow GL the largest step is the floor.
+// by glFinish). The caller renders and presents between begin() and end(). Where the largest
+// step still misses the budget, StepController's resolution control takes over: HWRC casts its
+// rays at that resolution (down to a quarter per axis) and draws them upscaled
+// (render/UpscaledTarget); paused() gives full resolution back.
 #include <optional>
 
 #include "ecg/GateSimulation.h"
@@ -44,6 +45,8 @@ class GatedDisplay {
   // The frame's scene was drawn (glFinish) at `renderedS` and it was on screen (swap, glFinish)
   // at `presentedS`; completes `frame` and feeds the kappa rule and the latency estimate.
   void end(GateFrame& frame, double renderedS, double presentedS);
+  // The heart is paused (no frame budget): full resolution until the next begin().
+  void paused();
 
   // Smoothed start-to-screen latency and render time of the recent frames, s.
   double latencyS() const { return latencyS_; }

@@ -194,6 +194,7 @@ void configureHwrc(vtkCardiacRaycastMapper* mapper, const TransferFunction& tf,
   mapper->SetEarlyRayTermination(request.earlyTermination);
   mapper->SetJitter(request.jitter);
   mapper->SetMultiresolution(request.multires);
+  mapper->SetRenderScale(request.renderScale);
 }
 
 RenderResult renderHwrc(const Volume& volume, const TransferFunction& tf,
@@ -246,6 +247,11 @@ void validate(const RenderRequest& r) {
     throw std::invalid_argument("render: bad image size " + std::to_string(r.width) + "x" +
                                 std::to_string(r.height));
   if (r.repeats < 1) throw std::invalid_argument("render: repeats must be at least 1");
+  if (!(r.renderScale > 0 && r.renderScale <= 1))
+    throw std::invalid_argument("render: render scale must be in (0, 1]");
+  if (r.renderScale < 1 && r.mapper != "hwrc")
+    throw std::invalid_argument("render: a reduced render scale is implemented by hwrc, not " +
+                                r.mapper);
   if (r.multires && r.mapper != "hwrc" && r.mapper != "softrc")
     throw std::invalid_argument("render: multiresolution is implemented by hwrc and softrc, not " +
                                 r.mapper);

@@ -32,6 +32,9 @@ struct RenderRequest {
   double earlyTermination = kDefaultEarlyTermination;
   bool jitter = true;
   int repeats = 1;  // timed renders; the reported time is their median
+  // hwrc: render resolution per axis, (0, 1], drawn upscaled (the gating's resolution control);
+  // the other mappers refuse anything but 1.
+  double renderScale = 1.0;
   // Cardiac time as a fraction of R-R for renderSeries (instead of its phase): hwrc blends the
   // bracketing phases (SetPhaseSeries + SetCardiacTime), the others draw the nearer phase.
   std::optional<double> cardiacTime;

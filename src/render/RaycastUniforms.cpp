@@ -23,15 +23,16 @@ void RaycastUniforms::setMatrix(const char* name, const std::array<double, 16>& 
   program_->SetUniformMatrix4x4(name, columnMajor);
 }
 
-void RaycastUniforms::setCamera(vtkRenderer* renderer, const std::array<int, 4>& viewport) {
+void RaycastUniforms::setCamera(vtkRenderer* renderer, const std::array<int, 4>& viewport,
+                                const std::array<int, 4>& pixels) {
   const double aspect = static_cast<double>(viewport[2]) / viewport[3];
   vtkMatrix4x4* projection =
       renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   std::array<double, 16> inverse;
   vtkMatrix4x4::Invert(*projection->Element, inverse.data());
   setMatrix("ndcToWorld", inverse);
-  const float origin[2] = {static_cast<float>(viewport[0]), static_cast<float>(viewport[1])};
-  const float size[2] = {static_cast<float>(viewport[2]), static_cast<float>(viewport[3])};
+  const float origin[2] = {static_cast<float>(pixels[0]), static_cast<float>(pixels[1])};
+  const float size[2] = {static_cast<float>(pixels[2]), static_cast<float>(pixels[3])};
   program_->SetUniform2f("viewportOrigin", origin);
   program_->SetUniform2f("viewportSize", size);
 }

@@ -29,7 +29,10 @@ class RaycastUniforms {
   explicit RaycastUniforms(vtkShaderProgram* program) : program_(program) {}
 
   // viewport: x, y, width, height in window pixels (vtkRenderer::GetTiledSizeAndOrigin).
-  void setCamera(vtkRenderer* renderer, const std::array<int, 4>& viewport);
+  // The projection of the renderer's `viewport` {x, y, w, h}; rays are cast on the `pixels`
+  // grid covering it (the viewport itself, or a reduced-resolution target's).
+  void setCamera(vtkRenderer* renderer, const std::array<int, 4>& viewport,
+                 const std::array<int, 4>& pixels);
   void setVolume(const RaycastGeometry& geometry, const double boxLow[3], const double boxHigh[3],
                  const std::array<int, 3>& blockCounts);
   // The most clipping planes the shaders hold (VTK's own mappers take 6).

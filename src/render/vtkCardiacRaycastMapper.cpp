@@ -3,6 +3,7 @@
 #include <vtkImageData.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -22,6 +23,7 @@
 #include "render/RaycastTransferTables.h"
 #include "render/RaycastUniforms.h"
 #include "render/RaycastVolumeTexture.h"
+#include "render/UpscaledTarget.h"
 
 vtkStandardNewMacro(vtkCardiacRaycastMapper);
 
@@ -30,7 +32,8 @@ vtkCardiacRaycastMapper::vtkCardiacRaycastMapper()
       VolumeTexture(std::make_unique<cardio::RaycastVolumeTexture>()),
       Tables(std::make_unique<cardio::RaycastTransferTables>()),
       EmptySpace(std::make_unique<cardio::RaycastEmptySpace>()),
-      Depth(std::make_unique<cardio::RaycastDepthTexture>()) {}
+      Depth(std::make_unique<cardio::RaycastDepthTexture>()),
+      Upscaled(std::make_unique<cardio::UpscaledTarget>()) {}
 
 vtkCardiacRaycastMapper::~vtkCardiacRaycastMapper() = default;
 
@@ -261,6 +264,17 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
   this->Depth->capture(window, viewport[0], viewport[1], viewport[2], viewport[3]);
 
   const cardio::PremultipliedOver blending(window->GetState());
+  const vtkOpenGLState::ScopedglViewport savedViewport(window->GetState());
+  // The pixel grid the rays are cast on: the viewport's, or the reduced target's.
+  const bool reduced = this->RenderScale < 1.0;
+  std::array<int, 4> pixels = viewport;
+  try {
+    if (reduced)
+      pixels = this->Upscaled->begin(window, viewport[2], viewport[3], this->RenderScale);
+  } catch (const std::exception& e) {
+    this->Fail(e.what());
+    return;
+  }
 
   vtkShaderProgram* program = this->Program->bind(window);
   const bool skip = this->EmptySpaceSkipping && this->GetBlendMode() == COMPOSITE_BLEND;
@@ -291,7 +305,7 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
   const std::array<int, 3> blocks = !skip                 ? std::array<int, 3>{1, 1, 1}
                                     : this->PhaseTextures ? this->PhaseTextures->blockCounts()
                                                           : this->EmptySpace->grid()->blockCounts();
-  uniforms.setCamera(renderer, viewport);
+  uniforms.setCamera(renderer, viewport, pixels);
   uniforms.setVolume(geometry, low, high, blocks);
   uniforms.setClipping(this->GetClippingPlanes());
   uniforms.setCropping(this->FrameCropping, geometry.indexToData());
@@ -307,6 +321,7 @@ void vtkCardiacRaycastMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtk
 
   for (vtkTextureObject* t : textures)
     if (t) t->Deactivate();
+  if (reduced) this->Upscaled->end(window, viewport);
 }
 
 double* vtkCardiacRaycastMapper::GetBounds() {
@@ -323,6 +338,7 @@ void vtkCardiacRaycastMapper::ReleaseGraphicsResources(vtkWindow* window) {
   this->Tables->release(window);
   this->EmptySpace->release(window);
   this->Depth->release(window);
+  this->Upscaled->release(window);
   if (this->PhaseTextures) this->PhaseTextures->release(window);
   this->TablesTime = vtkTimeStamp();
 }
@@ -334,6 +350,7 @@ void vtkCardiacRaycastMapper::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "Jitter: " << (this->Jitter ? "on" : "off") << "\n"
      << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "on" : "off") << "\n"
      << indent << "Shading: " << (this->Shading ? "on" : "off") << "\n"
+     << indent << "RenderScale: " << this->RenderScale << "\n"
      << indent << "VolumeUploadCount: " << this->GetVolumeUploadCount() << "\n"
      << indent << "TableBuildCount: " << this->GetTableBuildCount() << "\n"
      << indent << "PhaseSeries: "

@@ -38,6 +38,7 @@ class PhaseSeries;
 class PhaseTextureSet;
 class RaycastDepthTexture;
 class RaycastEmptySpace;
+class UpscaledTarget;
 class RaycastProgram;
 class RaycastTransferTables;
 class RaycastVolumeTexture;
@@ -65,6 +66,10 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   // Its ambient, diffuse, specular and specular power are the vtkVolumeProperty's.
   vtkSetMacro(Shading, bool);
   vtkGetMacro(Shading, bool);
+  // Render resolution per axis, (0, 1]: below 1 the rays are cast into a target that much
+  // smaller and drawn upscaled (cardio::UpscaledTarget; the ECG gating's resolution control).
+  vtkSetClampMacro(RenderScale, double, 0.05, 1.0);
+  vtkGetMacro(RenderScale, double);
   vtkBooleanMacro(Shading, bool);
   // BlendMode: vtkVolumeMapper's COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND or
   // MINIMUM_INTENSITY_BLEND; other modes are refused with an error at render time.
@@ -163,6 +168,7 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   bool EmptySpaceSkipping = true;
   bool Shading = false;
   bool TemporalInterpolation = true;
+  double RenderScale = 1.0;
 
  private:
   vtkCardiacRaycastMapper(const vtkCardiacRaycastMapper&) = delete;
@@ -186,6 +192,7 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   std::unique_ptr<cardio::RaycastTransferTables> Tables;
   std::unique_ptr<cardio::RaycastEmptySpace> EmptySpace;
   std::unique_ptr<cardio::RaycastDepthTexture> Depth;
+  std::unique_ptr<cardio::UpscaledTarget> Upscaled;
   std::unique_ptr<cardio::PhaseTextureSet> PhaseTextures;
   std::size_t FirstPhase = 0, SecondPhase = 0;
   double Weight = 0.0;

@@ -142,7 +142,7 @@ void vtkTextureSlicerMapper::Draw(vtkRenderer* renderer, vtkVolume* volume, vtkI
   uniforms.setTextureUnits(textures[0]->GetTextureUnit(), textures[1]->GetTextureUnit(),
                            textures[2]->GetTextureUnit(), textures[3]->GetTextureUnit(),
                            textures[0]->GetTextureUnit());
-  uniforms.setCamera(renderer, viewport);
+  uniforms.setCamera(renderer, viewport, viewport);
   uniforms.setVolume(geometry, low, high, {1, 1, 1});
   uniforms.setClipping(this->GetClippingPlanes());
   uniforms.setCropping(this->FrameCropping, geometry.indexToData());
