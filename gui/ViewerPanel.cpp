@@ -7,6 +7,7 @@
 
 #include "core/TransferFunction.h"
 #include "StereoDisplay.h"
+#include "VoiBoxWidget.h"
 #include "core/VoiStepPolicy.h"
 #include "render/CardiacScene.h"
 #include "io/PresetLibrary.h"
@@ -45,9 +46,25 @@ void ViewerPanel::drawRenderer(CardiacScene& scene) {
 
 void ViewerPanel::drawMultiresolution(CardiacScene& scene) {
   if (!ImGui::CollapsingHeader("multiresolution (VOI)")) return;
+  const auto [fullLow, fullHigh] = VoiStepPolicy::centredBox(scene.geometry(), 1.0);
+  // The box widget may have moved the VOI: the sliders show the scene's box.
+  if (scene.multiresolution()) {
+    const VoiStepPolicy& policy = *scene.multiresolution();
+    multires_ = true;  // e.g. view --voi
+    double box = 1, volume = 1;
+    for (int a = 0; a < 3; ++a) {
+      box *= policy.high()[a] - policy.low()[a];
+      volume *= fullHigh[a] - fullLow[a];
+      voiCentre_[a] = static_cast<float>(
+          (0.5 * (policy.low()[a] + policy.high()[a]) - 0.5 * (fullLow[a] + fullHigh[a])) /
+          (fullHigh[a] - fullLow[a]));
+    }
+    voiFraction_ = static_cast<float>(box / volume);
+  }
   bool changed = ImGui::Checkbox("on##multires", &multires_);
-  changed |= ImGui::SliderFloat("VOI fraction", &voiFraction_, 0.02f, 1.0f, "%.2f");
-  changed |= ImGui::SliderFloat3("VOI centre", voiCentre_, -0.5f, 0.5f, "%.2f");
+  const bool resized = ImGui::SliderFloat("VOI fraction", &voiFraction_, 0.02f, 1.0f, "%.2f");
+  const bool moved = ImGui::SliderFloat3("VOI centre", voiCentre_, -0.5f, 0.5f, "%.2f");
+  changed |= resized || moved;
   changed |= ImGui::SliderInt("n (large step)", &multiresN_, 2, 6);
   const char* adjusts[] = {"exact", "lambda", "none"};
   changed |= ImGui::Combo("adjustment", &adjust_, adjusts, 3);
@@ -57,20 +74,27 @@ void ViewerPanel::drawMultiresolution(CardiacScene& scene) {
   lambda_ = std::round(lambda_ / increment) * increment;
   if (scene.mapper() == SceneMapper::VtkGpu && multires_)
     ImGui::TextDisabled("vtk-gpu has no multiresolution");
+  else if (multires_)
+    ImGui::TextDisabled("drag the box's handles in the view; Shift or the centre moves it");
   if (!changed) return;
   if (!multires_) {
     scene.setMultiresolution(std::nullopt);
     return;
   }
-  auto [low, high] = VoiStepPolicy::centredBox(scene.geometry(), voiFraction_);
-  const auto [fullLow, fullHigh] = VoiStepPolicy::centredBox(scene.geometry(), 1.0);
-  for (int a = 0; a < 3; ++a) {
-    const double shift = voiCentre_[a] * (fullHigh[a] - fullLow[a]);
-    low[a] += shift;
-    high[a] += shift;
+  // The box as it is (the widget may have given it any shape), resized or moved by the
+  // sliders; a centred cube of the fraction when multiresolution is switched on.
+  const auto [cubeLow, cubeHigh] = VoiStepPolicy::centredBox(scene.geometry(), voiFraction_);
+  VoiBox box = scene.multiresolution() ? VoiBoxWidget::boxOf(scene)
+                                       : VoiBoxWidget::boxOf(scene, cubeLow, cubeHigh);
+  if (resized) box.scaleTo(std::clamp(static_cast<double>(voiFraction_), 1e-6, 1.0));
+  if (moved || !scene.multiresolution()) {
+    Vec3 centre;
+    for (int a = 0; a < 3; ++a)
+      centre[a] = 0.5 * (fullLow[a] + fullHigh[a]) + voiCentre_[a] * (fullHigh[a] - fullLow[a]);
+    box.moveCentreTo(centre);
   }
-  scene.setMultiresolution(
-      VoiStepPolicy(low, high, multiresN_, parseMultiresAdjust(adjusts[adjust_]), lambda_));
+  scene.setMultiresolution(VoiStepPolicy(box.low(), box.high(), multiresN_,
+                                         parseMultiresAdjust(adjusts[adjust_]), lambda_));
 }
 
 void ViewerPanel::drawPhaseControls(CineClock& clock, CardiacScene& scene,

@@ -195,9 +195,17 @@ void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int
   ViewerWindow& self = of(window);
   if (action == GLFW_RELEASE) {
     self.camera_.end();
+    self.voiBox_.release();
     return;
   }
   if (ImGui::GetIO().WantCaptureMouse) return;
+  // The VOI box widget first: a press on one of its handles drags the VOI, not the camera.
+  int width = 0, height = 0;
+  glfwGetWindowSize(window, &width, &height);
+  if (button == GLFW_MOUSE_BUTTON_LEFT &&
+      self.voiBox_.press(self.scene_, self.stereoDisplay_->mode() == StereoMode::Off, self.cursorX_,
+                         self.cursorY_, mods & GLFW_MOD_SHIFT, width, height))
+    return;
   using Drag = CameraControl::Drag;
   Drag drag = Drag::none;
   if (button == GLFW_MOUSE_BUTTON_LEFT)
@@ -215,9 +223,13 @@ void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {
   ViewerWindow& self = of(window);
   self.cursorX_ = x;
   self.cursorY_ = y;
-  if (!self.camera_.dragging()) return;
   int width = 0, height = 0;
   glfwGetWindowSize(window, &width, &height);
+  if (self.voiBox_.dragging()) {
+    self.voiBox_.moveTo(self.scene_, x, y, width, height);
+    return;
+  }
+  if (!self.camera_.dragging()) return;
   self.camera_.moveTo(x, y, height);
 }
 
@@ -269,6 +281,9 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   ImGui::NewFrame();
   const double fps = smoothedFrameSeconds_ > 0.0 ? 1.0 / smoothedFrameSeconds_ : 0.0;
   panel_.draw(clock_, scene_, *stereoDisplay_, fps, now);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  voiBox_.draw(scene_, stereoDisplay_->mode() == StereoMode::Off, static_cast<int>(display.x),
+               static_cast<int>(display.y));
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -307,6 +322,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
     drawGatedFrame(last);
     return;
   }
+  if (gating_) gatedDisplay_->paused();  // no budget while paused: full resolution
   // Interpolated: the continuous cardiac time (paper 3.7); else the clock's phase.
   if (scene_.temporalInterpolation())
     scene_.showCardiacTime(clock_.cardiacFraction(now));

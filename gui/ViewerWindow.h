@@ -14,6 +14,7 @@
 #include "EcgPanel.h"
 #include "StereoDisplay.h"
 #include "ViewerPanel.h"
+#include "VoiBoxWidget.h"
 #include "core/CineClock.h"
 
 struct GLFWwindow;
@@ -105,6 +106,7 @@ class ViewerWindow {
   CineClock clock_;
   CameraControl camera_;
   ViewerPanel panel_;
+  VoiBoxWidget voiBox_;  // the VOI over the 3D view; takes left presses on its handles
   std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported

@@ -15,6 +15,7 @@
 #include "ecg/LiveGating.h"
 #include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
+#include "core/VoiStepPolicy.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
 #include "ViewerWindow.h"
@@ -28,7 +29,7 @@ constexpr const char* usage =
     "                     [--size WxH] [--mapper NAME] [--exit-after-frames N]\n"
     "                     [--nan replace|refuse] [--ecg SOURCE [--gating delayed|predictive]\n"
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
-    "                     [--screenshot FILE.png]\n"
+    "                     [--screenshot FILE.png] [--voi BOX|FRACTION]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -51,6 +52,9 @@ constexpr const char* usage =
     "  --detector   R-peak detector: paper (default) or pan-tompkins\n"
     "  --exit-after-seconds S  close the window after S seconds\n"
     "  --screenshot FILE.png  with --exit-after-*: the last frame, panels included, to FILE\n"
+    "  --voi B      start with dynamic multiresolution (paper 3.4; n = 3, exact adjustment):\n"
+    "               the box x0,y0,z0,x1,y1,z1 (world mm) or a centred box holding FRACTION of\n"
+    "               the volume; the window shows it as a box widget (drag its handles)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
@@ -103,7 +107,7 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
-                  "mapper", "nan", "ecg", "gating", "detector", "screenshot"},
+                  "mapper", "nan", "ecg", "gating", "detector", "screenshot", "voi"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -168,6 +172,14 @@ int runView(const std::vector<std::string>& argv) {
   scene.setCropToHeart(true);
   scene.setShading(true);
   scene.setMapper(mapper);
+  if (const auto voi = args.value("voi")) {
+    try {
+      const auto [low, high] = VoiStepPolicy::parseVoi(*voi, scene.geometry());
+      scene.setMultiresolution(VoiStepPolicy(low, high, 3, MultiresAdjust::Exact));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--voi: ") + e.what());
+    }
+  }
 #ifdef CARDIO4D_HAVE_GUI
   std::unique_ptr<LiveGating> gating;
   if (ecg) {
