@@ -99,7 +99,8 @@ double RrEstimator::predictedS() const {
     case Expect::Sinus:
       break;
   }
-  return sinus_.predictedS();
+  // The respiratory swing is sinus rhythm's; an irregular rhythm (AF) gets the plain mean.
+  return regular() ? sinus_.predictedS() : averageS();
 }
 
 }  // namespace cardio
