@@ -85,9 +85,12 @@ void EcgPanel::draw(const LiveGating& gating, const GatedDisplay& display, doubl
   else
     ImGui::TextColored(ImVec4(1.0f, 0.65f, 0.25f, 1.0f), "FREE-RUNNING cine at %.0f bpm: %s",
                        gating.heartRateBpm(), gating.freeRunReason().c_str());
-  ImGui::Text("latency  %5.1f ms (render %.1f ms), step %.2f voxels, budget %.1f ms",
-              1000 * display.latencyS(), 1000 * display.renderS(), display.setting().step,
-              1000 * gating.phaseBudgetS() / GatedDisplay::kFramesPerPhase);
+  ImGui::Text(
+      "latency  %5.1f ms (render %.1f ms), step %.2f voxels at %.0f %% resolution, "
+      "budget %.1f ms",
+      1000 * display.latencyS(), 1000 * display.renderS(), display.setting().step,
+      100 * display.setting().resolution,
+      1000 * gating.phaseBudgetS() / GatedDisplay::kFramesPerPhase);
   ImGui::Text("frames   %zu gated, %zu free; fell back %zu, resumed %zu", gating.framesGated(),
               gating.framesFree(), gating.fallbacks(), gating.resumes());
   drawStrip(gating, nowS);

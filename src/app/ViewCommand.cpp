@@ -57,7 +57,8 @@ constexpr const char* usage =
     "               the volume; the window shows it as a box widget (drag its handles)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
-    "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
+    "mouse: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan; with a VOI,\n"
+    "       left-drag a face handle moves the face, the centre handle (or shift) the box;\n"
     "keys: space pause/resume, left/right step a phase when paused, m next mapper, q/Esc quit\n";
 
 const std::set<std::string> kStereoModes{"quad", "anaglyph", "side-by-side", "interlaced", "off"};

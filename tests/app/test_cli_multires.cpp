@@ -1,5 +1,6 @@
-// `cardio4d render` multiresolution options: a bad VOI, n or adjustment, or a mapper without
-// multiresolution, exits 2 naming what is wrong; a good one writes the image.
+// `cardio4d render` multiresolution and render-scale options: a bad VOI, n, adjustment or
+// scale, or a mapper without the feature, exits 2 naming what is wrong; a good one writes the
+// image.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -56,6 +57,23 @@ TEST(CliMultires, WritesTheImageWithAVoiBox) {
   const CliRun r = render(dir,
                           "--voi -5,-5,-5,5,5,5 --multires-n 2 --multires-adjust lambda "
                           "--lambda 1.5");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out.png")));
+}
+
+// The gating's resolution control from the command line: hwrc only, a scale in (0, 1].
+TEST(CliRenderScale, BadScalesAndMappersExitTwoAndAGoodOneWritesTheImage) {
+  TempDir dir;
+  const std::pair<const char*, const char*> cases[] = {
+      {"--mapper hwrc --render-scale 0", "--render-scale expects a scale in (0, 1]"},
+      {"--mapper hwrc --render-scale 1.5", "--render-scale expects a scale in (0, 1]"},
+      {"--mapper softrc --render-scale 0.5", "implemented by hwrc, not softrc"}};
+  for (const auto& [options, message] : cases) {
+    const CliRun r = render(dir, options);
+    EXPECT_EQ(r.status, 2) << options << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << options << ": " << r.err;
+  }
+  const CliRun r = render(dir, "--mapper hwrc --render-scale 0.5");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir.file("out.png")));
 }
