@@ -105,3 +105,44 @@ TEST(StepController, ResolutionTakesOverWhereTheLargestStepIsTooSlowAndComesBack
   EXPECT_LT(s.step, 2.0) << "then the step comes down again";
   EXPECT_NEAR(renderer.expectedS(s.step), 0.88 * 0.2, 0.02);
 }
+
+TEST(StepController, ABudgetThatFallsFasterThanKappaFollowsGetsTheLargestStepAtOnce) {
+  // A short R-R shrinks the budget from one frame to the next. With a table calibrated a little
+  // wrong (0.08 s voxel per step where the renderer takes 0.05: a two-point fit on a busy
+  // machine), the kappa correction learnt at the old budget under-corrects at the new one: a
+  // step the last frame says would eat half the margin goes to the largest (and the resolution
+  // scales) before the frame, not after kappa has seen it miss.
+  RenderTimeModel renderer(0.03, 0.05, 0.0, 5);
+  const RenderTimeModel calibration(0.03, 0.08, 0.0, 5);
+  const auto table = [&] {
+    return StepLookupTable::calibrate(
+        [&](RenderMode, double s) { return calibration.expectedS(s); }, 0.07);
+  };
+  StepController control(table(), RenderMode::Mono);
+  StepSetting s;
+  for (int frame = 0; frame < 50; ++frame) {
+    s = control.next(0.07);
+    control.measured(renderer.drawS(s.step, s.resolution));
+  }
+  ASSERT_LT(s.step, 1.8) << "settled inside the step range";
+  ASSERT_EQ(s.resolution, 1.0);
+  ASSERT_NEAR(renderer.expectedS(s.step), 0.88 * 0.07, 1e-3);
+  // The table and kappa alone would give step 1.76 here: 58 ms against a 56 ms budget.
+  s = control.next(0.056);
+  EXPECT_NEAR(s.step, 2.0, 1e-9);
+  EXPECT_LT(s.resolution, 1.0);
+  // Inside the budget (the target is missed by what the table's miscalibration says about
+  // step 2 itself, which the next frame's measurement corrects).
+  EXPECT_LT(renderer.expectedS(s.step, s.resolution), 0.056);
+  // A small fall that the step can absorb keeps full resolution.
+  StepController gentle(table(), RenderMode::Mono);
+  for (int frame = 0; frame < 50; ++frame) {
+    s = gentle.next(0.07);
+    gentle.measured(renderer.drawS(s.step, s.resolution));
+  }
+  const double settled = s.step;
+  s = gentle.next(0.068);
+  EXPECT_EQ(s.resolution, 1.0);
+  EXPECT_GT(s.step, settled);
+  EXPECT_LT(s.step, 2.0);
+}
