@@ -1,5 +1,5 @@
 include(GoogleTest)
-# One executable per pipeline stage; core and ecg suites run without a display, render and app
+# One executable per pipeline stage; core, ecg and gui suites run without a display, render and app
 # suites need an X display (Xvfb in CI, see scripts/setup.sh).
 function(cardio_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -22,6 +22,9 @@ cardio_test_suite(io cardio_io)
 cardio_test_suite(render cardio_render)
 cardio_test_suite(bench cardio_bench)
 cardio_test_suite(app cardio_io)
+if(CARDIO4D_BUILD_GUI)
+  cardio_test_suite(gui cardio_gui cardio_io)  # the window's logic that needs no window
+endif()
 # The app suite and the render command tests run the cardio4d binary itself.
 add_dependencies(test_app cardio4d)
 add_dependencies(test_render cardio4d)
