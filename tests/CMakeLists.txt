@@ -1,6 +1,6 @@
 include(GoogleTest)
-# One executable per pipeline stage; core, ecg and gui suites run without a display, render and app
-# suites need an X display (Xvfb in CI, see scripts/setup.sh).
+# One executable per pipeline stage; core, ecg and gui suites run without a display, render
+# and app suites need an X display (Xvfb in CI, see scripts/setup.sh).
 function(cardio_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(NOT sources)
