@@ -45,6 +45,7 @@ bool solve(std::array<std::array<double, kOrder>, kOrder> a, std::array<double, 
 
 void SinusCyclePredictor::reset() {
   cycles_.clear();
+  trend_.reset();
   meanError_ = trendError_ = 0;
   scored_ = 0;
 }
@@ -55,8 +56,8 @@ double SinusCyclePredictor::meanPredictionS() const {
   return std::accumulate(cycles_.end() - n, cycles_.end(), 0.0) / n;
 }
 
-bool SinusCyclePredictor::trendPrediction(double& predictedS) const {
-  if (cycles_.size() < kMinFitCycles) return false;
+std::optional<double> SinusCyclePredictor::trendPrediction() const {
+  if (cycles_.size() < kMinFitCycles) return std::nullopt;
   const std::size_t n = std::min(kFitCycles, cycles_.size());
   const auto first = cycles_.end() - n;
   const double mean = std::accumulate(first, cycles_.end(), 0.0) / n;
@@ -73,32 +74,27 @@ bool SinusCyclePredictor::trendPrediction(double& predictedS) const {
     }
   }
   for (std::size_t i = 0; i < kOrder; ++i) normal[i][i] += kRidge * energy + 1e-18;
-  if (!solve(normal, rhs, a)) return false;
+  if (!solve(normal, rhs, a)) return std::nullopt;
   double next = mean;
   for (std::size_t i = 0; i < kOrder; ++i) next += a[i] * (cycles_[cycles_.size() - 1 - i] - mean);
-  if (!std::isfinite(next)) return false;
+  if (!std::isfinite(next)) return std::nullopt;
   // Never further from the mean than the cycles held have been.
   const auto [lo, hi] = std::minmax_element(first, cycles_.end());
-  predictedS = std::clamp(next, *lo, *hi);
-  return true;
+  return std::clamp(next, *lo, *hi);
 }
 
 bool SinusCyclePredictor::usingTrend() const {
-  double ignored = 0;
-  return scored_ >= kMinScored && trendError_ < meanError_ && trendPrediction(ignored);
+  return trend_ && scored_ >= kMinScored && trendError_ < meanError_;
 }
 
 double SinusCyclePredictor::predictedS() const {
-  double trend = 0;
-  if (usingTrend() && trendPrediction(trend)) return trend;
-  return meanPredictionS();
+  return usingTrend() ? *trend_ : meanPredictionS();
 }
 
 void SinusCyclePredictor::add(double cycleS) {
   // Both models are scored on the same cycles, from the first the AR model can predict.
-  double trend = 0;
-  if (trendPrediction(trend)) {
-    const double meanError = meanPredictionS() - cycleS, trendError = trend - cycleS;
+  if (trend_) {
+    const double meanError = meanPredictionS() - cycleS, trendError = *trend_ - cycleS;
     const double w = scored_ == 0 ? 1.0 : kErrorMemory;
     meanError_ += w * (meanError * meanError - meanError_);
     trendError_ += w * (trendError * trendError - trendError_);
@@ -106,6 +102,7 @@ void SinusCyclePredictor::add(double cycleS) {
   }
   cycles_.push_back(cycleS);
   if (cycles_.size() > kFitCycles) cycles_.pop_front();
+  trend_ = trendPrediction();
 }
 
 }  // namespace cardio

@@ -9,6 +9,7 @@
 // fibrillation, too few cycles) the mean is what comes out.
 #include <cstddef>
 #include <deque>
+#include <optional>
 
 namespace cardio {
 
@@ -27,10 +28,11 @@ class SinusCyclePredictor {
 
  private:
   double meanPredictionS() const;
-  // False while too few cycles are held or the fit is singular.
-  bool trendPrediction(double& predictedS) const;
+  // Nothing while too few cycles are held or the fit is singular.
+  std::optional<double> trendPrediction() const;
 
   std::deque<double> cycles_;
+  std::optional<double> trend_;  // the AR model's prediction of the next cycle (fitted once)
   double meanError_ = 0, trendError_ = 0;  // exponentially weighted squared errors
   std::size_t scored_ = 0;                 // predictions of the trend model scored
 };
