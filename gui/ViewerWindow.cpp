@@ -230,13 +230,20 @@ void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int
   if (action == GLFW_RELEASE) {
     self.camera_.end();
     self.layout_.mouseUp(button, self.cursorX_, self.cursorY_);
+    self.voiBox_.release();
     return;
   }
   if (ImGui::GetIO().WantCaptureMouse) return;
-  // The MPR views (and a double click anywhere) first; the camera in the 3D view.
-  if (self.layout_.mouseDown(button, mods, self.cursorX_, self.cursorY_) ||
-      !self.layout_.in3d(self.cursorX_, self.cursorY_))
+  // The VOI box widget first (a press on one of its handles drags the VOI, not the camera), then
+  // the MPR views (and a double click anywhere); the camera in the 3D view.
+  int width = 0, height = 0;
+  glfwGetWindowSize(window, &width, &height);
+  const bool in3d = self.layout_.in3d(self.cursorX_, self.cursorY_);
+  if (button == GLFW_MOUSE_BUTTON_LEFT && in3d &&
+      self.voiBox_.press(self.scene_, self.stereoDisplay_->mode() == StereoMode::Off, self.cursorX_,
+                         self.cursorY_, mods & GLFW_MOD_SHIFT, width, height))
     return;
+  if (self.layout_.mouseDown(button, mods, self.cursorX_, self.cursorY_) || !in3d) return;
   using Drag = CameraControl::Drag;
   Drag drag = Drag::none;
   if (button == GLFW_MOUSE_BUTTON_LEFT)
@@ -255,6 +262,12 @@ void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {
   self.cursorX_ = x;
   self.cursorY_ = y;
   self.layout_.mouseMove(x, y);
+  if (self.voiBox_.dragging()) {
+    int width = 0, height = 0;
+    glfwGetWindowSize(window, &width, &height);
+    self.voiBox_.moveTo(self.scene_, x, y, width, height);
+    return;
+  }
   if (!self.camera_.dragging()) return;
   self.camera_.moveTo(x, y, static_cast<int>(self.layout_.height3d()));
 }
@@ -321,6 +334,9 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   study_->drawPanel();
   functionPanel_->draw(scene_.cardiacTime());
   tfEditor_->draw(scene_);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  voiBox_.draw(scene_, stereoDisplay_->mode() == StereoMode::Off, static_cast<int>(display.x),
+               static_cast<int>(display.y));
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   exportPanel_.draw(clock_, scene_, now);
   ImGui::Render();
@@ -360,6 +376,7 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
     drawGatedFrame(last);
     return;
   }
+  if (gating_) gatedDisplay_->paused();  // no budget while paused: full resolution
   // Interpolated: the continuous cardiac time (paper 3.7); else the clock's phase.
   if (scene_.temporalInterpolation())
     scene_.showCardiacTime(clock_.cardiacFraction(now));

@@ -22,6 +22,7 @@
 #include "StereoDisplay.h"
 #include "TransferFunctionEditor.h"
 #include "ViewerPanel.h"
+#include "VoiBoxWidget.h"
 #include "core/CineClock.h"
 
 struct GLFWwindow;
@@ -139,6 +140,7 @@ class ViewerWindow {
   CameraControl camera_;
   ViewerPanel panel_;
   ExportPanel exportPanel_;  // screenshots and movies (its frames ride on the main loop)
+  VoiBoxWidget voiBox_;      // the VOI over the 3D view; takes left presses on its handles
   std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported

@@ -17,6 +17,7 @@
 #include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
 #include "io/WorkspaceFile.h"
+#include "core/VoiStepPolicy.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
 #include "ViewerWindow.h"
@@ -33,8 +34,7 @@ constexpr const char* usage =
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
     "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
     "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
-    "                     [--workspace FILE]\n"
-    "                     [--function lv|rv]\n"
+    "                     [--workspace FILE] [--function lv|rv] [--voi BOX|FRACTION]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -70,12 +70,16 @@ constexpr const char* usage =
     "               the window opens (in the background) and prints 'function: ...' with EDV,\n"
     "               ESV, SV and EF on stdout when done (docs/FUNCTION.md); --exit-after-seconds\n"
     "               waits for it\n"
+    "  --voi B      start with dynamic multiresolution (paper 3.4; n = 3, exact adjustment):\n"
+    "               the box x0,y0,z0,x1,y1,z1 (world mm) or a centred box holding FRACTION of\n"
+    "               the volume; the window shows it as a box widget (drag its handles)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
     "MPR views: left click moves the crosshair, drag a crosshair line to tilt the other planes,\n"
     "right-drag window (horizontal) and level (vertical), wheel or PageUp/PageDown scroll the\n"
-    "slice, ctrl+wheel zoom; double click maximises/restores a view;\n"
+    "slice, ctrl+wheel zoom; double click maximises/restores a view; with a VOI, left-drag a\n"
+    "face handle in the 3D view moves the face, the centre handle (or shift) the box;\n"
     "keys: space pause/resume, left/right step a phase when paused, r reset the obliques,\n"
     "m next mapper, q/Esc quit\n";
 
@@ -133,7 +137,7 @@ int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
                  {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
                   "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
-                  "screenshot-at-end", "state-json", "workspace", "function"},
+                  "screenshot-at-end", "state-json", "workspace", "function", "voi"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -225,6 +229,14 @@ int runView(const std::vector<std::string>& argv) {
   scene.setCropToHeart(true);
   scene.setShading(true);
   scene.setMapper(mapper);
+  if (const auto voi = args.value("voi")) {
+    try {
+      const auto [low, high] = VoiStepPolicy::parseVoi(*voi, scene.geometry());
+      scene.setMultiresolution(VoiStepPolicy(low, high, 3, MultiresAdjust::Exact));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--voi: ") + e.what());
+    }
+  }
 #ifdef CARDIO4D_HAVE_GUI
   std::unique_ptr<LiveGating> gating;
   if (ecg) {
