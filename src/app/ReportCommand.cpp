@@ -1,12 +1,14 @@
 // `cardio4d report INPUT --out F.html [--chamber lv|rv] [--seed x,y,z]`: a one-page HTML
 // summary of the study (io/StudyReport): identifiers, a 3D picture of the heart at end-diastole,
-// the ventricular function as `cardio4d function` measures it, and its volume curve.
+// the ventricular function as `cardio4d function` measures it, its volume curve, and the
+// measurements of the study's workspace (src/app/ReportMeasurements).
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -15,12 +17,15 @@
 #include "ChamberAnalysis.h"
 #include "Command.h"
 #include "NanOption.h"
+#include "ReportMeasurements.h"
 #include "SizeOption.h"
+#include "StudyName.h"
 #include "ViewHeadless.h"
 #include "io/DicomFolderScan.h"
 #include "io/ImageFile.h"
 #include "io/SeriesLoader.h"
 #include "io/StudyReport.h"
+#include "io/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 #include "render/SceneSnapshot.h"
 
@@ -32,15 +37,20 @@ namespace fs = std::filesystem;
 const char* const kUsage =
     "usage: cardio4d report INPUT --out F.html [--chamber lv|rv] [--seed x,y,z]\n"
     "                [--size WxH] [--mapper hwrc|softrc|vtk-gpu] [--nan replace|refuse]\n"
+    "                [--workspace FILE.json]\n"
     "A one-page, self-contained HTML report (images embedded; prints on one A4 page): the\n"
     "study's identifiers (for DICOM the patient and study fields), geometry and phases, a 3D\n"
     "picture at end-diastole, EDV/ESV/SV/EF with threshold and seed as `cardio4d function`\n"
     "measures them, and the volume curve over R-R. Where no chamber is found the report says\n"
-    "why instead of giving numbers.\n"
+    "why instead of giving numbers. The measurements of the study's workspace follow, ROI\n"
+    "statistics computed from the study at the measurement's phase (all-phases ROIs: at the\n"
+    "workspace's shown phase).\n"
     "  --chamber lv|rv  the ventricle (default lv)\n"
     "  --seed x,y,z     a point in the chamber, mm (default: found as `function` finds it)\n"
     "  --size WxH       the 3D picture (default 640x480)\n"
-    "  --mapper         the 3D picture's renderer (default hwrc)\n";
+    "  --mapper         the 3D picture's renderer (default hwrc)\n"
+    "  --workspace F    the measurements' workspace (default: the study's own, as `view` keeps\n"
+    "                   it, when there is one); a broken one is refused (exit 2)\n";
 
 std::string fixed(double v, int decimals) {
   std::ostringstream s;
@@ -141,8 +151,45 @@ void addFunction(const ChamberFunction& f, const std::string& chamber, bool auto
   report.phaseRows = {percent, volume};
 }
 
+// The workspace whose measurements the report lists, and where it came from.
+struct StudyWorkspace {
+  std::optional<Workspace> content;  // nullopt: none
+  std::string source;                // "workspace F", or why there is none
+};
+
+// --workspace F, else the study's default one when it exists (said on stderr). Throws
+// WorkspaceError naming the file and the field when the one chosen does not load.
+StudyWorkspace studyWorkspace(const std::string& input, const std::optional<std::string>& given) {
+  const std::string study = studyName(input);
+  fs::path file;
+  if (given) {
+    file = *given;
+  } else {
+    try {
+      file = WorkspaceFile::defaultPath(study);
+    } catch (const WorkspaceError& e) {
+      std::cerr << "report: no workspace (" << e.what() << ")\n";
+      return {std::nullopt, "no workspace: " + std::string(e.what())};
+    }
+    if (!fs::exists(file)) {
+      std::cerr << "report: no workspace: none given, the study's " << file.string()
+                << " does not exist\n";
+      return {std::nullopt, "no workspace: none given and the study has none"};
+    }
+  }
+  StudyWorkspace w{WorkspaceFile::load(file), "workspace " + file.string()};
+  std::cerr << "report: measurements from " << (given ? "" : "the study's default ") << w.source
+            << "\n";
+  if (!w.content->study.empty() && w.content->study != study) {
+    std::cerr << "report: warning: workspace " << file.string() << " was made for "
+              << w.content->study << ", not " << study << "\n";
+    w.source += " (made for " + w.content->study + ")";
+  }
+  return w;
+}
+
 int runReport(const std::vector<std::string>& args) {
-  const ArgParser p(args, {"out", "chamber", "seed", "size", "mapper", "nan"});
+  const ArgParser p(args, {"out", "chamber", "seed", "size", "mapper", "nan", "workspace"});
   if (p.helpRequested()) {
     std::cout << kUsage;
     return 0;
@@ -168,10 +215,15 @@ int runReport(const std::vector<std::string>& args) {
     throw std::runtime_error("no display: run under xvfb-run (the 3D picture and plot need X)");
 
   const std::string input = p.positionals()[0];
+  const StudyWorkspace workspace = studyWorkspace(input, p.value("workspace"));
   auto series = std::make_shared<const PhaseSeries>(loadSeries(input, nanOption(p)));
   StudyReport report;
   report.generated = "generated by cardio4d on " + utcNow();
   report.study = studyRows(input, *series);
+  if (workspace.content)
+    addMeasurements(*workspace.content, *series, workspace.source, report);
+  else
+    report.measurementNote = workspace.source;
   const ScratchDir scratch;
   std::size_t shownPhase = 0;
   try {

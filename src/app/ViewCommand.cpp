@@ -1,6 +1,5 @@
 // `cardio4d view [INPUT]`: the workstation window on a 4D series (the built-in phantom by
 // default), or a few phases rendered offscreen to PNG when there is no window to open.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,6 +10,7 @@
 #include "NanOption.h"
 #include "Command.h"
 #include "SizeOption.h"
+#include "StudyName.h"
 #include "ViewHeadless.h"
 #include "ecg/BeatDetector.h"
 #include "ecg/LiveGating.h"
@@ -110,12 +110,6 @@ GatingMode parseGating(const std::string& name) {
 }
 
 #ifdef CARDIO4D_HAVE_GUI
-// What a workspace belongs to: the phantom spec as given, else the input's absolute path.
-std::string studyName(const std::string& input) {
-  if (input.rfind("phantom:", 0) == 0) return input;
-  return std::filesystem::absolute(input).lexically_normal().string();
-}
-
 // Runs the window; false when none could be opened (the reason is on stderr).
 bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& status) {
   try {

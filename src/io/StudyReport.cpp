@@ -48,6 +48,8 @@ figcaption { font-size: 8.5pt; color: #555; }
 img.view { width: 90mm; }
 img.curve { width: 92mm; }
 .note { color: #a00; }
+.source { color: #555; font-size: 8.5pt; margin: 0 0 1mm 0; }
+table.measurements td, table.measurements th { border-bottom: 1px solid #ddd; }
 @page { size: A4; margin: 10mm; }
 @media print { body { margin: 0; } h2 { break-after: avoid; } .row { break-inside: avoid; } }
 )";
@@ -66,6 +68,27 @@ void image(std::ostringstream& s, const std::string& png, const std::string& cls
     << "\" src=\"data:image/png;base64," << base64Encode(png) << "\">";
   if (!caption.empty()) s << "<figcaption>" << escape(caption) << "</figcaption>";
   s << "</figure>\n";
+}
+
+void table(std::ostringstream& s, const char* cls, const std::vector<std::string>& header,
+           const std::vector<std::vector<std::string>>& body) {
+  s << "<table class=\"" << cls << "\">\n<tr>";
+  for (const std::string& h : header) s << "<th>" << escape(h) << "</th>";
+  s << "</tr>\n";
+  for (const auto& row : body) {
+    s << "<tr>";
+    for (const std::string& cell : row) s << "<td>" << escape(cell) << "</td>";
+    s << "</tr>\n";
+  }
+  s << "</table>\n";
+}
+
+void measurements(std::ostringstream& s, const StudyReport& r) {
+  if (r.measurementNote.empty() && r.measurementRows.empty()) return;
+  s << "<h2>Measurements</h2>\n";
+  if (!r.measurementNote.empty())
+    s << "<p class=\"source\">" << escape(r.measurementNote) << "</p>\n";
+  if (!r.measurementRows.empty()) table(s, "measurements", r.measurementHeader, r.measurementRows);
 }
 
 }  // namespace
@@ -87,16 +110,10 @@ std::string StudyReport::html() const {
     rows(s, function);
     s << "</div>\n<div>\n";
     image(s, curvePng, "curve", "");
-    s << "</div>\n</div>\n<table class=\"phases\">\n<tr>";
-    for (const std::string& h : phaseHeader) s << "<th>" << escape(h) << "</th>";
-    s << "</tr>\n";
-    for (const auto& row : phaseRows) {
-      s << "<tr>";
-      for (const std::string& cell : row) s << "<td>" << escape(cell) << "</td>";
-      s << "</tr>\n";
-    }
-    s << "</table>\n";
+    s << "</div>\n</div>\n";
+    table(s, "phases", phaseHeader, phaseRows);
   }
+  measurements(s, *this);
   s << "</body>\n</html>\n";
   return s.str();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // A one-page, self-contained HTML summary of a study: its identifiers, a 3D picture, the
-// ventricular function numbers and the volume curve. Images are embedded as base64 PNG data:
-// URIs, so the file travels alone; the print style fits one A4 page.
+// ventricular function numbers and the volume curve, and the measurements of a workspace. Images
+// are embedded as base64 PNG data: URIs, so the file travels alone; the print style fits one A4
+// page.
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,10 @@ struct StudyReport {
   std::vector<std::string> phaseHeader;             // columns of the per-phase table
   std::vector<std::vector<std::string>> phaseRows;  // one row per phase
   std::string curvePng;                             // PNG file bytes of the volume curve
+  // The workspace's measurements: where they come from (or why there are none), then a table.
+  std::string measurementNote;
+  std::vector<std::string> measurementHeader;
+  std::vector<std::vector<std::string>> measurementRows;
 
   // The page, text escaped for HTML.
   std::string html() const;

@@ -1,25 +1,38 @@
 // `cardio4d report` end to end: the HTML carries the EF `cardio4d function --json` computes, its
 // embedded pictures decode as PNG of the asked size, DICOM studies show their patient fields,
-// and a study without a chamber gets the reason instead of numbers. Needs an X display.
+// a study without a chamber gets the reason instead of numbers, and a workspace's measurements
+// are listed with their values and the ROI statistics core computes. Needs an X display.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/HeartPhantom.h"
+#include "core/Reslicer.h"
+#include "core/RoiStatistics.h"
+#include "core/Workspace.h"
 #include "io/ImageFile.h"
+#include "io/WorkspaceFile.h"
 #include "support/TempDir.h"
 #include "support/CliRun.h"
 
 namespace cardio {
 namespace {
 
+namespace fs = std::filesystem;
+
 const std::string kPhantom = "'phantom:size=96,phases=5'";
+// Too coarse for a chamber: the reports that only need the measurements are quick.
+const std::string kSmall = "phantom:size=64,phases=3";
 
 bool haveDisplay() {
   const char* display = std::getenv("DISPLAY");
@@ -145,6 +158,134 @@ TEST(CliReport, BadOptionsExitTwoWithTheReason) {
   const CliRun missing = cardio4d("report " + kPhantom, dir);
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("--out F.html is required"), std::string::npos);
+}
+
+Measurement measurement(MeasurementKind kind, std::vector<Vec3> points,
+                        std::optional<std::size_t> phase, std::string text = "") {
+  Measurement m;
+  m.kind = kind;
+  m.points = std::move(points);
+  m.phase = phase;
+  m.text = std::move(text);
+  m.view = "axial";
+  return m;
+}
+
+// A workspace of the small phantom: a 13.91 mm distance, a right angle, a point with its text,
+// an ellipse ROI on phase 1 and an all-phases one, shown at phase 2.
+Workspace smallWorkspace(const Vec3& c) {
+  Workspace ws;
+  ws.study = kSmall;
+  ws.phase = 2;
+  ws.playing = false;
+  const Vec3 d{3 * 1.07, 4 * 1.07, 12 * 1.07};  // |d| = 13 * 1.07 = 13.91 mm
+  ws.measurements = {
+      measurement(MeasurementKind::Distance, {c, {c[0] + d[0], c[1] + d[1], c[2] + d[2]}}, 1),
+      measurement(MeasurementKind::Angle, {{c[0] + 9, c[1], c[2]}, c, {c[0], c[1] + 5, c[2]}},
+                  std::nullopt),
+      measurement(MeasurementKind::Point, {c}, std::nullopt, "apex <check>"),
+      measurement(MeasurementKind::Ellipse,
+                  {c, {c[0] + 21.3, c[1], c[2]}, {c[0], c[1] + 13.9, c[2]}}, 1),
+      measurement(MeasurementKind::Ellipse,
+                  {c, {c[0] + 21.3, c[1], c[2]}, {c[0], c[1] + 13.9, c[2]}}, std::nullopt)};
+  for (std::size_t i = 0; i < ws.measurements.size(); ++i) ws.measurements[i].id = int(i) + 1;
+  ws.nextMeasurementId = int(ws.measurements.size()) + 1;
+  return ws;
+}
+
+// The ROI's statistics as core computes them: RoiStatistics on roiPlane at the smallest spacing
+// through the phase's volume.
+RoiStatistics coreStatistics(const Measurement& roi, const PhaseSeries& series, std::size_t k) {
+  const Vec3& s = series.geometry().spacing;
+  const ReslicePlane plane = roiPlane(roi, std::min({s[0], s[1], s[2]}));
+  return roiStatistics(roi, plane, Reslicer().reslice(series.phase(k).volume, plane));
+}
+
+std::string roiText(const RoiStatistics& r) {
+  char text[160];
+  std::snprintf(text, sizeof text, "mean %.1f \xc2\xb1 %.1f HU, min %.1f HU, max %.1f HU", r.meanHu,
+                r.sdHu, r.minHu, r.maxHu);
+  return text;
+}
+
+TEST(CliReport, ListsTheWorkspaceMeasurementsWithCoreRoiStatistics) {
+  NEED_DISPLAY();
+  TempDir dir("report");
+  const PhaseSeries series = HeartPhantom(PhantomOptions::parse(kSmall)).generate();
+  const auto& n = series.geometry().dimensions;
+  const Vec3 c = series.geometry().voxelToWorld({(n[0] - 1) / 2.0, (n[1] - 1) / 2.0, n[2] / 3.0});
+  const Workspace ws = smallWorkspace(c);
+  const std::string file = dir.file("ws.json"), html = dir.file("r.html");
+  WorkspaceFile::save(file, ws);
+  const CliRun run = cardio4d(
+      "report '" + kSmall + "' --out " + html + " --size 64x48 --mapper softrc --workspace " + file,
+      dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("report: measurements from workspace " + file), std::string::npos)
+      << run.err;
+  const std::string page = slurp(html);
+  EXPECT_NE(page.find("<td>distance</td><td>13.9 mm</td><td>phase 1</td>"), std::string::npos);
+  EXPECT_NE(page.find("<td>angle</td><td>90.0\xc2\xb0</td><td>all phases</td>"), std::string::npos);
+  EXPECT_NE(page.find("<td>apex &lt;check&gt;</td>"), std::string::npos);  // escaped
+  // The phase-1 ROI at phase 1, the all-phases one at the workspace's shown phase 2.
+  const RoiStatistics at1 = coreStatistics(ws.measurements[3], series, 1);
+  const RoiStatistics at2 = coreStatistics(ws.measurements[4], series, 2);
+  ASSERT_GT(at1.pixels, 50u);
+  EXPECT_GT(std::abs(at1.meanHu - at2.meanHu), 0.1);  // the heart moved: the rule matters
+  const std::string area = "area " + fixed1(M_PI * 21.3 * 13.9) + " mm\xc2\xb2 (";
+  EXPECT_NE(page.find(roiText(at1) + ", " + area + std::to_string(at1.pixels) +
+                      " pixels at phase 1)</td><td>phase 1</td>"),
+            std::string::npos)
+      << roiText(at1);
+  EXPECT_NE(page.find(roiText(at2) + ", " + area + std::to_string(at2.pixels) +
+                      " pixels at phase 2, the phase shown)</td><td>all phases</td>"),
+            std::string::npos)
+      << roiText(at2);
+}
+
+TEST(CliReport, UsesTheStudysOwnWorkspaceAndSaysWhich) {
+  NEED_DISPLAY();
+  TempDir dir("report");
+  const std::string html = dir.file("r.html");
+  const std::string args =
+      "report '" + kSmall + "' --out " + html + " --size 32x32 --mapper softrc";
+  const CliRun none = cardio4d(args, dir);
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_NE(none.err.find("report: no workspace: none given"), std::string::npos) << none.err;
+  EXPECT_NE(slurp(html).find("no workspace: none given and the study has none"), std::string::npos);
+  // The study's own, under this test's XDG_STATE_HOME (CliRun), as `view` keeps it.
+  const fs::path own = dir.path() / "state" / "cardio4d" / "workspaces" /
+                       WorkspaceFile::defaultPath(kSmall).filename();
+  WorkspaceFile::save(own, smallWorkspace({1, 2, 3}));
+  const CliRun run = cardio4d(args, dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("report: measurements from the study's default workspace " + own.string()),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(slurp(html).find("<td>distance</td><td>13.9 mm</td>"), std::string::npos);
+}
+
+TEST(CliReport, ABrokenWorkspaceIsRefusedNamingTheFileAndTheField) {
+  TempDir dir("report");
+  const std::string file = dir.file("ws.json"), html = dir.file("r.html");
+  auto j = nlohmann::json::parse(smallWorkspace({1, 2, 3}).toJson());
+  j["measurements"]["items"][3]["points"] = "here";
+  const std::string edited = j.dump();
+  std::ofstream(file) << edited;
+  const std::string args = "report '" + kSmall + "' --out " + html + " --workspace " + file;
+  const CliRun wrong = cardio4d(args, dir);
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.err.find("workspace " + file + ": "), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("measurements.items[3].points"), std::string::npos) << wrong.err;
+  EXPECT_EQ(slurp(file), edited);  // left as it was
+  EXPECT_FALSE(fs::exists(html));
+  std::ofstream(file, std::ios::trunc) << edited.substr(0, edited.size() / 2);
+  const CliRun cut = cardio4d(args, dir);
+  EXPECT_EQ(cut.status, 2);
+  EXPECT_NE(cut.err.find("workspace " + file + ": not JSON"), std::string::npos) << cut.err;
+  const CliRun missing = cardio4d(args + ".missing", dir);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("workspace " + file + ".missing"), std::string::npos) << missing.err;
 }
 
 }  // namespace
