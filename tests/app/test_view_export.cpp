@@ -1,0 +1,103 @@
+// The viewer's export panel driven through `view --script` (Xvfb): clicks on the panel's
+// controls export an MP4 of the 3D view, which decodes (io/MovieProbe) to the frames, size and
+// rate the panel's settings give, each frame the picture `cardio4d movie` renders for that
+// frame's cardiac time. The clicks are at the panel's controls as it opens on a 640 x 480 window
+// with the 2x2 layout: the "export" window's top-right corner is at (W - 10, 10)
+// (gui/ExportPanel::draw), its rows (ImGui's default font) at the heights below, read off a
+// screenshot of that window. SOFTRC with the cine paused raycasts only when something changed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/MovieProbe.h"
+#include "support/CliRun.h"
+
+namespace cardio {
+namespace {
+
+bool haveDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+// R-R 0.4 s: half a cycle at the panel's 25 fps is round(0.5 x 0.4 x 25) = 5 frames.
+const std::string kInput = "'phantom:size=48,phases=4,hr=150'";
+constexpr int kWidth = 640, kHeight = 480;
+
+// Mean absolute difference over the RGB channels, in 8-bit steps.
+double meanDifference(const RgbaImage& a, const RgbaImage& b) {
+  EXPECT_TRUE(a.sameSize(b));
+  double sum = 0;
+  for (std::size_t p = 0; p < a.pixelCount(); ++p)
+    for (int ch = 0; ch < 3; ++ch) sum += std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
+  return 255 * sum / (3.0 * a.pixelCount());
+}
+
+// Runs cardio4d in `dir`: the panel writes its default name, cardio4d-movie.mp4, there.
+CliRun cardio4dIn(const TempDir& dir, const std::string& arguments) {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string command = "cd '" + dir.path().string() + "' && XDG_STATE_HOME='" +
+                              dir.file("state") + "' '" + CARDIO4D_BINARY + "' " + arguments +
+                              " > '" + out + "' 2> '" + err + "'";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+// "X Y" of a point given from the window's top-right corner.
+std::string fromRight(int dx, int y) {
+  return std::to_string(kWidth - dx) + " " + std::to_string(y);
+}
+
+TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  TempDir dir("view-export");
+  // Pause; "R-R cycles" minus three times (2.0 -> 0.5); "Export movie"; wait for the 5 frames.
+  const std::string minus = "click " + fromRight(143, 136) + "\nwait 100\n";
+  std::ofstream(dir.file("script.txt"))
+      << "key space\nwait 200\n"
+      << minus << minus << minus << "wait 200\nclick " << fromRight(65, 228) << "\nwait 3000\n";
+  const CliRun view =
+      cardio4dIn(dir, "view " + kInput + " --mapper softrc --size " + std::to_string(kWidth) + "x" +
+                          std::to_string(kHeight) + " --script script.txt");
+  ASSERT_EQ(view.status, 0) << view.err;
+  const std::string mp4 = dir.file("cardio4d-movie.mp4");
+  const MovieProbe probe = MovieProbe::read(mp4);
+  EXPECT_EQ(probe.frames, 5);
+  // The 3D view: the bottom-right quarter of the views, which share the height above the
+  // 20-pixel status strip.
+  EXPECT_EQ(probe.width, kWidth / 2);
+  EXPECT_EQ(probe.height, (kHeight - 20) / 2);
+  EXPECT_NEAR(probe.fps, 25.0, 1e-9);
+  EXPECT_NEAR(probe.durationS, 0.2, 1e-6);
+  // The same movie from the command, at the view's size. SOFTRC shows the nearer of the 4
+  // phases: frames 0-4 at cardiac times 0, 0.1, ..., 0.4 show phases 0, 0, 1, 1, 2. The window's
+  // 3D view adds the MPR planes' outlines (a mean of 3.3-3.5 steps against the command's frame
+  // of the same phase, measured; 4.3-7.0 against another phase's): each frame must be nearest
+  // to the command's frames of its own phase, by at least half a step, and within 5 steps.
+  const CliRun cli = cardio4dIn(dir, "movie " + kInput + " --mapper softrc --cycles 0.5 --size " +
+                                         std::to_string(probe.width) + "x" +
+                                         std::to_string(probe.height) + " --out cli.mp4");
+  ASSERT_EQ(cli.status, 0) << cli.err;
+  const int phaseOf[5] = {0, 0, 1, 1, 2};
+  std::vector<RgbaImage> reference;
+  for (int j = 0; j < 5; ++j) reference.push_back(MovieProbe::frame(dir.file("cli.mp4"), j));
+  for (int k = 0; k < 5; ++k) {
+    const RgbaImage frame = MovieProbe::frame(mp4, k);
+    double own = 1e9, other = 1e9;
+    for (int j = 0; j < 5; ++j) {
+      double& nearest = phaseOf[j] == phaseOf[k] ? own : other;
+      nearest = std::min(nearest, meanDifference(frame, reference[j]));
+    }
+    EXPECT_LT(own, 5.0) << k;
+    EXPECT_LT(own + 0.5, other) << k << ": " << own << " against " << other;
+  }
+}
+
+}  // namespace
+}  // namespace cardio
