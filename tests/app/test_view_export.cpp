@@ -58,9 +58,11 @@ TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir("view-export");
   // Pause; "R-R cycles" minus three times (2.0 -> 0.5); "Export movie"; wait for the 5 frames.
+  // The cursor rests on the panel before the first click, so that ImGui (which sees a position
+  // one frame late) takes it, not the coronal view below.
   const std::string minus = "click " + fromRight(143, 136) + "\nwait 100\n";
   std::ofstream(dir.file("script.txt"))
-      << "key space\nwait 200\n"
+      << "key space\nwait 200\nmove " << fromRight(143, 136) << "\nwait 100\n"
       << minus << minus << minus << "wait 200\nclick " << fromRight(65, 228) << "\nwait 3000\n";
   const CliRun view =
       cardio4dIn(dir, "view " + kInput + " --mapper softrc --size " + std::to_string(kWidth) + "x" +
