@@ -39,16 +39,6 @@ double meanDifference(const RgbaImage& a, const RgbaImage& b) {
   return 255 * sum / (3.0 * a.pixelCount());
 }
 
-// Runs cardio4d in `dir`: the panel writes its default name, cardio4d-movie.mp4, there.
-CliRun cardio4dIn(const TempDir& dir, const std::string& arguments) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = "cd '" + dir.path().string() + "' && XDG_STATE_HOME='" +
-                              dir.file("state") + "' '" + CARDIO4D_BINARY + "' " + arguments +
-                              " > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
 // "X Y" of a point given from the window's top-right corner.
 std::string fromRight(int dx, int y) {
   return std::to_string(kWidth - dx) + " " + std::to_string(y);

@@ -68,15 +68,6 @@ TEST(ViewFunction, ThePanelMeasuresTheLvAsTheFunctionCommandDoes) {
   }
 }
 
-// Runs cardio4d in `dir` (the editor saves relative to the working folder).
-CliRun cardio4dIn(const TempDir& dir, const std::string& arguments) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = "cd '" + dir.path().string() + "' && '" + CARDIO4D_BINARY + "' " +
-                              arguments + " > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
 // A window of the 2x2 layout, and its 3D view's top-left corner, where the panels open: the
 // views share the height above the layout's status strip.
 struct Window {

@@ -24,13 +24,25 @@ struct CliRun {
   std::string out, err;
 };
 
-inline CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
+// `prefix`: shell words before the command (e.g. "cd DIR &&").
+inline CliRun runCardio4d(const std::string& prefix, const std::string& arguments,
+                          const TempDir& dir) {
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
   // The test's own XDG state folder: `view` keeps its workspaces there, not in the user's.
-  const std::string command = "XDG_STATE_HOME='" + dir.file("state") + "' '" + CARDIO4D_BINARY +
-                              "' " + arguments + " > '" + out + "' 2> '" + err + "'";
+  const std::string command = prefix + " XDG_STATE_HOME='" + dir.file("state") + "' '" +
+                              CARDIO4D_BINARY + "' " + arguments + " > '" + out + "' 2> '" + err +
+                              "'";
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+inline CliRun cardio4d(const std::string& arguments, const TempDir& dir) {
+  return runCardio4d("", arguments, dir);
+}
+
+// The same with `dir` as the working folder (for what the program writes there by default).
+inline CliRun cardio4dIn(const TempDir& dir, const std::string& arguments) {
+  return runCardio4d("cd '" + dir.path().string() + "' &&", arguments, dir);
 }
 
 }  // namespace cardio
