@@ -65,6 +65,10 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
       layout_(scene, options.layout),
       screenshotAtEnd_(options.screenshotAtEnd),
       stateJson_(options.stateJson) {
+  if (options.renderScale < 0 || options.renderScale > 1)
+    throw std::invalid_argument("the render scale must be in (0, 1] (or 0 for automatic), got " +
+                                std::to_string(options.renderScale));
+  fixedRenderScale_ = options.renderScale;
   openWindow(options);
   bridgeVtk();
   stereoDisplay_ = std::make_unique<StereoDisplay>(renderWindow_, scene_.renderer(), stereo_);
@@ -230,12 +234,20 @@ void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int
   if (action == GLFW_RELEASE) {
     self.camera_.end();
     self.layout_.mouseUp(button, self.cursorX_, self.cursorY_);
+    self.voiBox_.release();
     return;
   }
   if (ImGui::GetIO().WantCaptureMouse) return;
   // The MPR views (and a double click anywhere) first; the camera in the 3D view.
   if (self.layout_.mouseDown(button, mods, self.cursorX_, self.cursorY_) ||
       !self.layout_.in3d(self.cursorX_, self.cursorY_))
+    return;
+  // The VOI box widget next: a press on one of its handles drags the VOI, not the camera.
+  int width = 0, height = 0;
+  glfwGetWindowSize(window, &width, &height);
+  if (button == GLFW_MOUSE_BUTTON_LEFT &&
+      self.voiBox_.press(self.scene_, self.stereoDisplay_->mode() == StereoMode::Off, self.cursorX_,
+                         self.cursorY_, mods & GLFW_MOD_SHIFT, width, height))
     return;
   using Drag = CameraControl::Drag;
   Drag drag = Drag::none;
@@ -255,6 +267,12 @@ void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {
   self.cursorX_ = x;
   self.cursorY_ = y;
   self.layout_.mouseMove(x, y);
+  if (self.voiBox_.dragging()) {
+    int width = 0, height = 0;
+    glfwGetWindowSize(window, &width, &height);
+    self.voiBox_.moveTo(self.scene_, x, y, width, height);
+    return;
+  }
   if (!self.camera_.dragging()) return;
   self.camera_.moveTo(x, y, static_cast<int>(self.layout_.height3d()));
 }
@@ -321,6 +339,9 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
   study_->drawPanel();
   functionPanel_->draw(scene_.cardiacTime());
   tfEditor_->draw(scene_);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  voiBox_.draw(scene_, stereoDisplay_->mode() == StereoMode::Off, static_cast<int>(display.x),
+               static_cast<int>(display.y));
   if (gating_) ecgPanel_.draw(*gating_, *gatedDisplay_, nowS, clock_.paused());
   exportPanel_.draw(clock_, scene_, now);
   ImGui::Render();
@@ -360,23 +381,67 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
     drawGatedFrame(last);
     return;
   }
+  if (gating_) gatedDisplay_->paused();  // no budget while paused: full resolution
+  const auto seconds = [](CineClock::Clock::time_point a) {
+    return std::chrono::duration<double>(CineClock::Clock::now() - a).count();
+  };
+  const auto start = CineClock::Clock::now();
   // Interpolated: the continuous cardiac time (paper 3.7); else the clock's phase.
   if (scene_.temporalInterpolation())
     scene_.showCardiacTime(clock_.cardiacFraction(now));
   else
     scene_.showPhase(clock_.phaseIndex(now));
-  renderViews();
+  const double scale = scene_.renderScale();
+  const double renderS = renderViews();
+  const double mprS = seconds(start) - renderS;
   reportFallback(scene_.fallBackOnFrameError());
   if (last && layout_.show3d()) reportHeartFootprint();
   const double nowS = std::chrono::duration<double>(now.time_since_epoch()).count();
   if (gating_) gating_->poll(nowS);  // paused: the strip chart goes on
+  const auto overlay = CineClock::Clock::now();
   drawOverlay(now, nowS);
   saveScreenshots(last);
+  const double overlayS = seconds(overlay);
+  const auto swap = CineClock::Clock::now();
   glfwSwapBuffers(window_);
+  const double swapS = seconds(swap);
   if (gating_) reportGating(last);
+  controlRenderScale(renderS, seconds(start) - renderS);
+  if (clock_.paused()) return;
+  frameTimes_.mprS += mprS;
+  frameTimes_.renderS += renderS;
+  frameTimes_.overlayS += overlayS;
+  frameTimes_.swapS += swapS;
+  frameTimes_.scale += scale;
+  ++frameTimes_.frames;
 }
 
-void ViewerWindow::renderViews() {
+void ViewerWindow::controlRenderScale(double renderS, double otherS) {
+  const bool moving = !clock_.paused() || camera_.dragging();
+  if (!moving || !layout_.show3d() || scene_.mapper() != SceneMapper::Hwrc) {
+    renderScaleControl_.idle();
+    scene_.setRenderScale(1.0);
+    return;
+  }
+  if (fixedRenderScale_ > 0) {
+    scene_.setRenderScale(fixedRenderScale_);
+    return;
+  }
+  // The budget: one phase interval, the rate the heart plays its phases.
+  const double budgetS = clock_.rrIntervalMs() / 1000.0 / static_cast<double>(clock_.phaseCount());
+  scene_.setRenderScale(renderScaleControl_.update(renderS, otherS, budgetS));
+}
+
+void ViewerWindow::reportFrameTimes(int frames) const {
+  const FrameTimes& t = frameTimes_;
+  if (t.frames == 0 || frames <= 2) return;
+  const double n = t.frames;
+  std::cout << "view: playing frames ms: mpr " << 1000 * t.mprS / n << ", 3d "
+            << 1000 * t.renderS / n << ", panels " << 1000 * t.overlayS / n << ", swap "
+            << 1000 * t.swapS / n << "; mean render scale " << t.scale / n << "\n";
+}
+
+double ViewerWindow::renderViews() {
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   const int* size = renderWindow_->GetSize();
@@ -387,9 +452,12 @@ void ViewerWindow::renderViews() {
   study_->frame(clock_, CineClock::Clock::now());  // ROI statistics of this frame, autosave
   outlines_->update();
   functionPanel_->update(scene_.shownPhase());
-  if (!layout_.show3d()) return;
+  if (!layout_.show3d()) return 0;
+  const auto start = CineClock::Clock::now();
   stereoDisplay_->render();
   exportPanel_.afterSceneRender(scene_);  // the 3D view, before the panels cover it
+  renderWindow_->WaitForCompletion();     // glFinish: the render time, not the time to queue it
+  return std::chrono::duration<double>(CineClock::Clock::now() - start).count();
 }
 
 void ViewerWindow::saveScreenshots(bool last) {
@@ -489,6 +557,7 @@ int ViewerWindow::run() {
     std::cout << ", " << (frame - 1) / std::chrono::duration<double>(end - firstDrawn_).count()
               << " frames/s after the first";
   std::cout << "\n";
+  reportFrameTimes(frame);
   study_->close(clock_, CineClock::Clock::now());
   if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
   return 0;

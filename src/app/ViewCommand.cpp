@@ -16,6 +16,7 @@
 #include "ecg/LiveGating.h"
 #include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
+#include "core/VoiStepPolicy.h"
 #include "io/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
@@ -34,7 +35,7 @@ constexpr const char* usage =
     "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
     "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
     "                     [--workspace FILE]\n"
-    "                     [--function lv|rv]\n"
+    "                     [--function lv|rv] [--voi BOX|FRACTION] [--render-scale auto|S]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -70,12 +71,20 @@ constexpr const char* usage =
     "               the window opens (in the background) and prints 'function: ...' with EDV,\n"
     "               ESV, SV and EF on stdout when done (docs/FUNCTION.md); --exit-after-seconds\n"
     "               waits for it\n"
+    "  --voi B      start with dynamic multiresolution (paper 3.4; n = 3, exact adjustment):\n"
+    "               the box x0,y0,z0,x1,y1,z1 (world mm) or a centred box holding FRACTION of\n"
+    "               the volume; the window shows it as a box widget (drag its handles)\n"
+    "  --render-scale auto|S  hwrc's 3D view while the free-running cine plays or the camera\n"
+    "               moves: auto (default) picks the resolution per axis, down to 0.25, that holds\n"
+    "               the phase interval (rays cast into a reduced target, drawn upscaled); S fixes\n"
+    "               it; full resolution when paused and still (docs/WORKSTATION.md)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
     "MPR views: left click moves the crosshair, drag a crosshair line to tilt the other planes,\n"
     "right-drag window (horizontal) and level (vertical), wheel or PageUp/PageDown scroll the\n"
-    "slice, ctrl+wheel zoom; double click maximises/restores a view;\n"
+    "slice, ctrl+wheel zoom; double click maximises/restores a view; with a VOI, left-drag a\n"
+    "face handle in the 3D view moves the face, the centre handle (or shift) the box;\n"
     "keys: space pause/resume, left/right step a phase when paused, r reset the obliques,\n"
     "m next mapper, q/Esc quit\n";
 
@@ -131,9 +140,26 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 
 int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
-                 {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
-                  "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
-                  "screenshot-at-end", "state-json", "workspace", "function"},
+                 {"stereo",
+                  "out",
+                  "frames",
+                  "size",
+                  "exit-after-frames",
+                  "exit-after-seconds",
+                  "mapper",
+                  "nan",
+                  "ecg",
+                  "gating",
+                  "detector",
+                  "screenshot",
+                  "layout",
+                  "script",
+                  "screenshot-at-end",
+                  "state-json",
+                  "workspace",
+                  "function",
+                  "voi",
+                  "render-scale"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -195,6 +221,13 @@ int runView(const std::vector<std::string>& argv) {
     if (!(window.exitAfterSeconds > 0))
       throw UsageError("option --exit-after-seconds expects a positive number");
   }
+  const std::string scale = args.value("render-scale", "auto");
+  if (scale != "auto") {
+    window.renderScale = args.number("render-scale", 0);
+    if (!(window.renderScale > 0 && window.renderScale <= 1))
+      throw UsageError("option --render-scale expects auto or a number in (0, 1], got '" + scale +
+                       "'");
+  }
   if (args.has("headless") && (script || !window.stateJson.empty()))
     throw UsageError("--script and --state-json drive the window: not with --headless");
 #else
@@ -225,6 +258,14 @@ int runView(const std::vector<std::string>& argv) {
   scene.setCropToHeart(true);
   scene.setShading(true);
   scene.setMapper(mapper);
+  if (const auto voi = args.value("voi")) {
+    try {
+      const auto [low, high] = VoiStepPolicy::parseVoi(*voi, scene.geometry());
+      scene.setMultiresolution(VoiStepPolicy(low, high, 3, MultiresAdjust::Exact));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--voi: ") + e.what());
+    }
+  }
 #ifdef CARDIO4D_HAVE_GUI
   std::unique_ptr<LiveGating> gating;
   if (ecg) {
