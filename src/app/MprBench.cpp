@@ -18,9 +18,16 @@ nlohmann::json rowJson(const MprRecord& r) {
 }
 
 nlohmann::json cineJson(const MprCineRecord& r) {
-  return {{"suite", "mpr"},     {"cine", true},     {"path", r.path},
-          {"phases", r.phases}, {"views", r.views}, {"size", r.size},
-          {"frames", r.frames}, {"fps", r.fps},     {"target_fps", r.targetFps}};
+  return {{"suite", "mpr"},
+          {"cine", true},
+          {"path", r.path},
+          {"phases", r.phases},
+          {"views", r.views},
+          {"size", r.size},
+          {"frames", r.frames},
+          {"fps", r.fps},
+          {"target_fps", r.targetFps},
+          {"max_abs_hu_vs_other", r.maxDiffVsOther}};
 }
 
 }  // namespace
@@ -57,8 +64,9 @@ int runMprBench(const ArgParser& args, bool json) {
         else
           std::printf(
               "cine %s: %d phases, %d views of %dx%d: %.2f frames/s (the heart plays "
-              "%.1f)\n",
-              r.path.c_str(), r.phases, r.views, r.size, r.size, r.fps, r.targetFps);
+              "%.1f), max|HU| vs the other path %.4g\n",
+              r.path.c_str(), r.phases, r.views, r.size, r.size, r.fps, r.targetFps,
+              r.maxDiffVsOther);
         std::fflush(stdout);
       },
       [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });

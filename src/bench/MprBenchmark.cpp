@@ -192,52 +192,88 @@ void runStatic(const MprSuiteConfig& config, const Volume& volume, std::vector<M
   }
 }
 
-// Three views through the series' centre at a cardiac time advancing 1 / frames of R-R a frame.
-MprCineRecord runCine(const MprSuiteConfig& config, const std::string& path,
-                      const std::shared_ptr<const PhaseSeries>& series) {
-  const VolumeGeometry& g = series->geometry();
-  const Vec3 centre = g.voxelToWorld(
-      {0.5 * (g.dimensions[0] - 1), 0.5 * (g.dimensions[1] - 1), 0.5 * (g.dimensions[2] - 1)});
-  const double spacing =
-      std::max({g.extent()[0], g.extent()[1], g.extent()[2]}) / (config.size - 1);
-  const ReslicePlane views[3] = {ReslicePlane::axial(centre, spacing, config.size, config.size),
-                                 ReslicePlane::coronal(centre, spacing, config.size, config.size),
-                                 ReslicePlane::sagittal(centre, spacing, config.size, config.size)};
-  Reslicer::Options o;
-  o.threads = config.threads;
-  std::unique_ptr<OffscreenContext> context;
-  std::unique_ptr<PhaseTextureSet> textures;
-  GpuReslicer gpu(o);
-  if (path == "gpu") {
-    context = std::make_unique<OffscreenContext>();
-    textures = std::make_unique<PhaseTextureSet>(series);
+// The cine's three views through the series' centre (axial, coronal, sagittal, the whole field
+// of view), resliced at a cardiac time by either path.
+class CineViews {
+ public:
+  CineViews(const MprSuiteConfig& config, const std::shared_ptr<const PhaseSeries>& series)
+      : series_(series), cpu_(options(config)), gpu_(options(config)) {
+    const VolumeGeometry& g = series->geometry();
+    const Vec3 centre = g.voxelToWorld(
+        {0.5 * (g.dimensions[0] - 1), 0.5 * (g.dimensions[1] - 1), 0.5 * (g.dimensions[2] - 1)});
+    const double spacing =
+        std::max({g.extent()[0], g.extent()[1], g.extent()[2]}) / (config.size - 1);
+    const int n = config.size;
+    planes_ = {ReslicePlane::axial(centre, spacing, n, n),
+               ReslicePlane::coronal(centre, spacing, n, n),
+               ReslicePlane::sagittal(centre, spacing, n, n)};
+    if (config.gpu) {
+      context_ = std::make_unique<OffscreenContext>();
+      textures_ = std::make_unique<PhaseTextureSet>(series);
+    }
   }
-  const Reslicer cpu(o);
-  auto frame = [&](int f) {
-    const double t = std::fmod((f + 0.5) / config.cineFrames, 1.0);
-    for (const ReslicePlane& plane : views)
-      if (path == "gpu")
-        gpu.resliceTime(context->window(), *textures, t, plane);
-      else
-        cpu.reslice(*series, t, plane);
-  };
-  frame(0);  // warm-up: every phase resident, shaders compiled
-  for (int f = 1; f < config.cineFrames; ++f) frame(f);
+  ~CineViews() {
+    if (!context_) return;
+    gpu_.release(context_->window());
+    textures_->release(context_->window());
+  }
+  CineViews(const CineViews&) = delete;
+  CineViews& operator=(const CineViews&) = delete;
+
+  // The three views at cardiac time `fraction` of R-R by `path` ("cpu" or "gpu").
+  std::vector<SliceImage> frame(const std::string& path, double fraction) {
+    std::vector<SliceImage> images;
+    for (const ReslicePlane& plane : planes_)
+      images.push_back(path == "gpu"
+                           ? gpu_.resliceTime(context_->window(), *textures_, fraction, plane)
+                           : cpu_.reslice(*series_, fraction, plane));
+    return images;
+  }
+
+ private:
+  static Reslicer::Options options(const MprSuiteConfig& config) {
+    Reslicer::Options o;  // thin, trilinear
+    o.threads = config.threads;
+    return o;
+  }
+  std::shared_ptr<const PhaseSeries> series_;
+  std::vector<ReslicePlane> planes_;
+  const Reslicer cpu_;
+  GpuReslicer gpu_;
+  std::unique_ptr<OffscreenContext> context_;
+  std::unique_ptr<PhaseTextureSet> textures_;
+};
+
+// Frame f's cardiac time: 1 / frames of R-R a frame, at the middle of its slot.
+double cineFraction(int f, int frames) { return std::fmod((f + 0.5) / frames, 1.0); }
+
+// Frames per second of `path` (frames of three views), after a warm-up pass over the same times.
+MprCineRecord runCine(const MprSuiteConfig& config, const std::string& path, CineViews& views,
+                      std::size_t phases) {
+  for (int f = 0; f < config.cineFrames; ++f) views.frame(path, cineFraction(f, config.cineFrames));
   const auto t0 = Clock::now();
-  for (int f = 0; f < config.cineFrames; ++f) frame(f);
+  for (int f = 0; f < config.cineFrames; ++f) views.frame(path, cineFraction(f, config.cineFrames));
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (context) {
-    gpu.release(context->window());
-    textures->release(context->window());
-  }
   MprCineRecord r;
   r.path = path;
-  r.phases = int(series->size());
+  r.phases = int(phases);
   r.size = config.size;
   r.frames = config.cineFrames;
   r.fps = config.cineFrames / s;
-  r.targetFps = series->size() * config.heartRateBpm / 60.0;
+  r.targetFps = phases * config.heartRateBpm / 60.0;
   return r;
+}
+
+// Max |HU| between the two paths' views over every frame of the cine (untimed).
+double cineDifference(const MprSuiteConfig& config, CineViews& views) {
+  double diff = 0;
+  for (int f = 0; f < config.cineFrames; ++f) {
+    const double t = cineFraction(f, config.cineFrames);
+    const std::vector<SliceImage> cpu = views.frame("cpu", t), gpu = views.frame("gpu", t);
+    for (std::size_t v = 0; v < cpu.size(); ++v)
+      diff = std::max(diff, SliceImage::maxAbsDifference(cpu[v], gpu[v]));
+  }
+  return diff;
 }
 
 }  // namespace
@@ -260,10 +296,15 @@ MprSuiteResult runMprSuite(const MprSuiteConfig& config,
   if (!config.cineInput.empty()) {
     progress("loading " + config.cineInput);
     auto series = std::make_shared<const PhaseSeries>(loadSeries(config.cineInput));
-    for (const char* path : {"cpu", "gpu"}) {
-      if (std::string(path) == "gpu" && !config.gpu) continue;
-      result.cine.push_back(runCine(config, path, series));
-      onCine(result.cine.back());
+    CineViews views(config, series);
+    std::vector<MprCineRecord> cine = {runCine(config, "cpu", views, series->size())};
+    if (config.gpu) {
+      cine.push_back(runCine(config, "gpu", views, series->size()));
+      cine[0].maxDiffVsOther = cine[1].maxDiffVsOther = cineDifference(config, views);
+    }
+    for (const MprCineRecord& r : cine) {
+      result.cine.push_back(r);
+      onCine(r);
     }
   }
   return result;

@@ -6,7 +6,7 @@
 // by voxel with the image of vtkImageReslice's general path (max |HU| difference). Then the 4D
 // cine: three views (axial, coronal, sagittal) at a cardiac time that advances every frame, the two
 // bracketing phases blended, as frames per second against the rate the heart plays (phases x HR /
-// 60).
+// 60), each path's views compared pixel by pixel with the other's at every frame's time.
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +42,8 @@ struct MprCineRecord {
   int phases = 0, views = 3, size = 0, frames = 0;
   double fps = 0;        // frames of three views per second
   double targetFps = 0;  // phases x HR / 60
+  // Max |HU| between this path's views and the other path's over every frame (-1: one path run)
+  double maxDiffVsOther = -1;
 };
 
 struct MprSuiteResult {

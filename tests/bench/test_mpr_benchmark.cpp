@@ -37,6 +37,9 @@ TEST(MprBenchmark, OursEqualVtkImageResliceOnTheSameLattice) {
     EXPECT_GT(c.fps, 0.0);
     EXPECT_EQ(c.phases, 4);
     EXPECT_DOUBLE_EQ(c.targetFps, 4 * 75.0 / 60.0);
+    // The CPU and GLSL cines agree within float rounding (the phantom spans about 3000 HU).
+    EXPECT_GE(c.maxDiffVsOther, 0.0);
+    EXPECT_LT(c.maxDiffVsOther, 0.05);
   }
 }
 
