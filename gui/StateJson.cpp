@@ -18,7 +18,7 @@ nlohmann::ordered_json planeJson(const ReslicePlane& p) {
 
 }  // namespace
 
-void writeStateJson(const std::string& path, const Layout& layout) {
+void writeStateJson(const std::string& path, const Layout& layout, double renderScale) {
   const LayoutState s = layout.state();
   nlohmann::ordered_json j;
   j["layout"] = s.layout;
@@ -31,6 +31,7 @@ void writeStateJson(const std::string& path, const Layout& layout) {
   j["temporal_interpolation"] = layout.cineTime().interpolate;
   j["slice_step_mm"] = layout.sliceStepMm();
   j["mpr_ms_per_frame"] = layout.mprMsPerFrame();
+  j["render_scale"] = renderScale;
   j["views"] = nlohmann::ordered_json::array();
   for (const MprViewState& vs : s.views) {
     const MprView& v = *layout.view(vs.name);

@@ -407,7 +407,8 @@ void ViewerWindow::drawFrame(CineClock::Clock::time_point now, bool last) {
   const double swapS = seconds(swap);
   if (gating_) reportGating(last);
   controlRenderScale(renderS, seconds(start) - renderS);
-  if (clock_.paused()) return;
+  // Playing frames after the first (which makes the phases resident), as the closing rate.
+  if (clock_.paused() || firstDrawn_ == CineClock::Clock::time_point{}) return;
   frameTimes_.mprS += mprS;
   frameTimes_.renderS += renderS;
   frameTimes_.overlayS += overlayS;
@@ -559,7 +560,7 @@ int ViewerWindow::run() {
   std::cout << "\n";
   reportFrameTimes(frame);
   study_->close(clock_, CineClock::Clock::now());
-  if (!stateJson_.empty()) writeStateJson(stateJson_, layout_);
+  if (!stateJson_.empty()) writeStateJson(stateJson_, layout_, scene_.renderScale());
   return 0;
 }
 

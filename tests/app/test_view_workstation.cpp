@@ -30,14 +30,13 @@ bool haveDisplay() {
 // An 800x600 2x2 window: the status line takes 20 px at the bottom; above it axial
 // (0, 0)-(400, 290), coronal to its right, sagittal below, 3D bottom right. The script starts by
 // pausing the cine (SOFTRC then redraws the 3D view only when the camera moves: fast frames).
-json runScript(const std::string& script, const TempDir& dir, const std::string& layout = "2x2") {
+json runScript(const std::string& script, const TempDir& dir, const std::string& layout = "2x2",
+               const std::string& options = "--mapper softrc") {
   std::ofstream(dir.file("script.txt")) << "key space\n" << script;
-  const CliRun run = cardio4d(
-      "view 'phantom:size=48,phases=4' --size 800x600 --mapper softrc "
-      "--layout " +
-          layout + " --script '" + dir.file("script.txt") + "' --state-json '" +
-          dir.file("state.json") + "'",
-      dir);
+  const CliRun run = cardio4d("view 'phantom:size=48,phases=4' --size 800x600 " + options +
+                                  " --layout " + layout + " --script '" + dir.file("script.txt") +
+                                  "' --state-json '" + dir.file("state.json") + "'",
+                              dir);
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err.find("headless"), std::string::npos) << run.err;
   return json::parse(slurp(dir.file("state.json")));
@@ -203,6 +202,19 @@ TEST(ViewWorkstation, TheCinePlaysTimeWhileThePlanesStayPut) {
     EXPECT_EQ(viewOf(next, name)["phase"], nearestPhase(t)) << name;
 }
 
+TEST(ViewWorkstation, HwrcPlaysAtTheGivenRenderScaleAndPausedAtFullResolution) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  // Playing when the window closes (the script's second space resumes the cine): 0.5.
+  TempDir playing;
+  const json scaled =
+      runScript("key space\nwait 200\n", playing, "2x2", "--mapper hwrc --render-scale 0.5");
+  EXPECT_DOUBLE_EQ(scaled["render_scale"].get<double>(), 0.5);
+  // Paused: full resolution, whatever the option.
+  TempDir paused;
+  const json full = runScript("wait 200\n", paused, "2x2", "--mapper hwrc --render-scale 0.5");
+  EXPECT_DOUBLE_EQ(full["render_scale"].get<double>(), 1.0);
+}
+
 TEST(ViewWorkstation, ABadScriptIsRefusedWithItsLineNumber) {
   TempDir dir;
   std::ofstream(dir.file("bad.txt")) << "# demo\nclick 10 10\ndrag 1 2 3\n";
@@ -216,6 +228,11 @@ TEST(ViewWorkstation, ABadScriptIsRefusedWithItsLineNumber) {
   EXPECT_EQ(layout.status, 2);
   EXPECT_NE(layout.err.find("unknown --layout '3x3' (known: 2x2, 1x3, single)"), std::string::npos)
       << layout.err;
+  for (const char* bad : {"0", "1.5", "fast"}) {
+    const CliRun scale = cardio4d(std::string("view --render-scale ") + bad, dir);
+    EXPECT_EQ(scale.status, 2) << bad;
+    EXPECT_NE(scale.err.find("option --render-scale expects"), std::string::npos) << scale.err;
+  }
 }
 
 }  // namespace
