@@ -24,6 +24,7 @@
 #include "ViewerPanel.h"
 #include "VoiBoxWidget.h"
 #include "core/CineClock.h"
+#include "core/RenderScaleControl.h"
 
 struct GLFWwindow;
 class vtkGenericOpenGLRenderWindow;
@@ -64,6 +65,9 @@ struct ViewerWindowOptions {
   // automatic seed as the window opens, and prints the result on stdout ("function: ...");
   // exitAfterSeconds waits for it.
   std::string function;
+  // The 3D view's render scale while the free-running cine plays or the camera moves: 0 picks
+  // it each frame to hold the phase interval (core/RenderScaleControl), else fixed (0, 1].
+  double renderScale = 0;
 };
 
 // No window could be opened (no display, no OpenGL 3.2 core context): callers fall back to
@@ -110,9 +114,15 @@ class ViewerWindow {
   // rules.
   void drawGatedFrame(bool last);
   // The layout arranged for the window's size, the MPR views resliced where needed and the 3D
-  // view rendered into its viewport (nothing when no 3D view is shown).
-  void renderViews();
+  // view rendered into its viewport (nothing when no 3D view is shown); returns the 3D view's
+  // time to glFinish, s.
+  double renderViews();
   void drawOverlay(CineClock::Clock::time_point now, double nowS);
+  // The free-running frame took `renderS` in the 3D view and `otherS` besides: the next frame's
+  // render scale (full resolution when paused and the camera still, or on another mapper).
+  void controlRenderScale(double renderS, double otherS);
+  // The closing line of where the frames' time went and the render scale they averaged.
+  void reportFrameTimes(int frames) const;
   // The script's, the last frame's (`last`) and --screenshot-at-end's screenshots of this frame.
   void saveScreenshots(bool last);
   void reportGating(bool last);
@@ -143,6 +153,14 @@ class ViewerWindow {
   VoiBoxWidget voiBox_;      // the VOI over the 3D view; takes left presses on its handles
   std::unique_ptr<StereoDisplay> stereoDisplay_;
   double smoothedFrameSeconds_ = 0.0;
+  double fixedRenderScale_ = 0;  // ViewerWindowOptions::renderScale
+  RenderScaleControl renderScaleControl_;
+  // Sums over the free-running frames, s: the MPR views, the 3D view (to glFinish), the panels,
+  // the swap, and the render scale each frame used.
+  struct FrameTimes {
+    double mprS = 0, renderS = 0, overlayS = 0, swapS = 0, scale = 0;
+    int frames = 0;
+  } frameTimes_;
   double cursorX_ = 0.0, cursorY_ = 0.0;  // last position GLFW reported
   Layout layout_;
   MprPanel mprPanel_;

@@ -16,8 +16,8 @@
 #include "ecg/LiveGating.h"
 #include "io/OpenEcgSource.h"
 #include "io/SeriesLoader.h"
-#include "io/WorkspaceFile.h"
 #include "core/VoiStepPolicy.h"
+#include "io/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
 #include "ViewerWindow.h"
@@ -34,7 +34,8 @@ constexpr const char* usage =
     "                     [--detector paper|pan-tompkins]] [--exit-after-seconds S]\n"
     "                     [--screenshot FILE.png] [--layout 2x2|1x3|single] [--script FILE]\n"
     "                     [--screenshot-at-end FILE.png] [--state-json FILE]\n"
-    "                     [--workspace FILE] [--function lv|rv] [--voi BOX|FRACTION]\n"
+    "                     [--workspace FILE]\n"
+    "                     [--function lv|rv] [--voi BOX|FRACTION] [--render-scale auto|S]\n"
     "  INPUT        a 4D series or phantom:[key=value,...] (default phantom:)\n"
     "  --stereo     quad|anaglyph|side-by-side|interlaced|off (default off): quad-buffer for\n"
     "               shutter glasses (mono, with a message, where the display has no stereo\n"
@@ -73,6 +74,10 @@ constexpr const char* usage =
     "  --voi B      start with dynamic multiresolution (paper 3.4; n = 3, exact adjustment):\n"
     "               the box x0,y0,z0,x1,y1,z1 (world mm) or a centred box holding FRACTION of\n"
     "               the volume; the window shows it as a box widget (drag its handles)\n"
+    "  --render-scale auto|S  hwrc's 3D view while the free-running cine plays or the camera\n"
+    "               moves: auto (default) picks the resolution per axis, down to 0.25, that holds\n"
+    "               the phase interval (rays cast into a reduced target, drawn upscaled); S fixes\n"
+    "               it; full resolution when paused and still (docs/WORKSTATION.md)\n"
     "  --nan        NaN/Inf voxels of a float file: replace (default: the lowest finite value,\n"
     "               with a warning that counts them) or refuse (the file is not loaded)\n"
     "3D view: left-drag rotate, right-drag/wheel zoom, middle or shift+left pan;\n"
@@ -129,9 +134,26 @@ bool runWindow(CardiacScene& scene, const ViewerWindowOptions& options, int& sta
 
 int runView(const std::vector<std::string>& argv) {
   ArgParser args(argv,
-                 {"stereo", "out", "frames", "size", "exit-after-frames", "exit-after-seconds",
-                  "mapper", "nan", "ecg", "gating", "detector", "screenshot", "layout", "script",
-                  "screenshot-at-end", "state-json", "workspace", "function", "voi"},
+                 {"stereo",
+                  "out",
+                  "frames",
+                  "size",
+                  "exit-after-frames",
+                  "exit-after-seconds",
+                  "mapper",
+                  "nan",
+                  "ecg",
+                  "gating",
+                  "detector",
+                  "screenshot",
+                  "layout",
+                  "script",
+                  "screenshot-at-end",
+                  "state-json",
+                  "workspace",
+                  "function",
+                  "voi",
+                  "render-scale"},
                  {"headless"});
   if (args.helpRequested()) {
     std::cout << usage;
@@ -192,6 +214,13 @@ int runView(const std::vector<std::string>& argv) {
     window.exitAfterSeconds = args.number("exit-after-seconds", 0);
     if (!(window.exitAfterSeconds > 0))
       throw UsageError("option --exit-after-seconds expects a positive number");
+  }
+  const std::string scale = args.value("render-scale", "auto");
+  if (scale != "auto") {
+    window.renderScale = args.number("render-scale", 0);
+    if (!(window.renderScale > 0 && window.renderScale <= 1))
+      throw UsageError("option --render-scale expects auto or a number in (0, 1], got '" + scale +
+                       "'");
   }
   if (args.has("headless") && (script || !window.stateJson.empty()))
     throw UsageError("--script and --state-json drive the window: not with --headless");
