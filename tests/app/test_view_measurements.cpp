@@ -149,7 +149,8 @@ struct Listed {
 
 Listed listedRoi(const std::string& out) {
   Listed l;
-  const std::size_t at = out.find(" mean ");
+  // The panel's line on closing: "measurement: #1 ellipse area ... mean M sd S ...".
+  const std::size_t at = out.find(" mean ", out.find("measurement: #"));
   EXPECT_NE(at, std::string::npos) << out;
   if (at == std::string::npos) return l;
   std::sscanf(out.c_str() + at, " mean %lf sd %lf min %*f max %*f HU over %zu pixels", &l.mean,
