@@ -93,7 +93,7 @@ std::vector<GateFrame> GateSimulation::run() {
       }
     }
     GateFrame frame;
-    frame.shown = clock.present(presentAt);
+    frame.shown = clock.present(presentAt, now);
     frame.startS = now;
     frame.budgetS = budget;
     frame.step = setting.step;

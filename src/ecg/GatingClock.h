@@ -7,11 +7,16 @@
 //     each phase on screen for dt = dT / N. Where the replay ends before the next R is known
 //     (the ECG's cycle is longer), the present cycle follows at its predicted length.
 //   predictive (ours): no cycle of delay. A frame shows the cardiac time at its own present
-//     instant, (t - R) / dT' with dT' the predicted R-R (RrEstimator); past the predicted end
-//     the next cycle is assumed to have begun, and the next detected R re-anchors the cycle.
+//     instant, (t - R) / dT' with dT' the predicted R-R (RrEstimator). Late in a cycle whose R
+//     has not been detected by the frame's start, dT' is the median R-R given that (a normal
+//     spread about the prediction, sigma from its recent misses): the tail of diastole is
+//     stretched; past that length the next cycle is assumed to have begun, and the next
+//     detected R re-anchors the cycle.
 // In both modes the display never runs backwards by more than one phase: where a re-anchor
 // would, it holds one phase back until the ECG catches up.
+#include <cmath>
 #include <cstddef>
+#include <deque>
 
 #include "ecg/BeatDetector.h"
 #include "ecg/RrEstimator.h"
@@ -51,17 +56,22 @@ class GatingClock {
   // of the predicted cycle after it).
   // With `framesPerPhase` > 1, the instants between phases too (R + j dt / framesPerPhase).
   double nextPhaseInstant(double earliestS, int framesPerPhase = 1) const;
-  // What a frame that will be on screen at `presentS` shows. Needs gated().
-  GatedFrame present(double presentS);
+  // What a frame that will be on screen at `presentS`, started at `nowS` (every beat detected
+  // by then handed over; NaN: at presentS), shows. Needs gated().
+  GatedFrame present(double presentS, double nowS = std::nan(""));
 
  private:
-  double positionAt(double presentS) const;
+  double positionAt(double presentS, double nowS) const;
+  // The spread of the R-R about its prediction: 1.4826 times the median recent miss.
+  double spreadS() const;
 
   GatingClockOptions options_;
   RrEstimator estimator_;
   std::size_t beats_ = 0;
   double lastRS_ = 0, lastIntervalS_ = 0;
   double highestShown_ = -1e300;  // the largest position shown so far
+  double detectionDelayS_ = 0;    // the last beat's, detection less R
+  std::deque<double> misses_;     // |predicted - measured| of the last accepted R-Rs, s
 };
 
 }  // namespace cardio

@@ -138,9 +138,9 @@ GatedFrame LiveGating::freeFrame(double presentS) const {
   return f;
 }
 
-GatedFrame LiveGating::present(double presentS) {
+GatedFrame LiveGating::present(double presentS, double nowS) {
   if (framesGated_ + framesFree_ == 0 && !gated_) anchorS_ = presentS;
-  const GatedFrame f = gated_ ? clock_->present(presentS) : freeFrame(presentS);
+  const GatedFrame f = gated_ ? clock_->present(presentS, nowS) : freeFrame(presentS);
   ++(gated_ ? framesGated_ : framesFree_);
   lastPosition_ = f.position;
   lastPresentS_ = presentS;

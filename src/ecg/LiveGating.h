@@ -7,6 +7,7 @@
 // and clock (the filters and the R-R history of before the gap would mislead both). Keeps the
 // last seconds of signal, R marks and shown phases for the viewer's strip chart. No GL: the
 // caller measures its frames and passes every time in (EcgSource::nowS(), steady_clock).
+#include <cmath>
 #include <cstddef>
 #include <deque>
 #include <memory>
@@ -47,8 +48,9 @@ class LiveGating {
   // Drains the queue up to `nowS` into the detector and the clock, and decides whether the
   // display is gated or running free.
   void poll(double nowS);
-  // What a frame on screen at `presentS` shows (gated or free-running); recorded in the history.
-  GatedFrame present(double presentS);
+  // What a frame on screen at `presentS`, started at `nowS` after poll(nowS) (NaN: at presentS),
+  // shows (gated or free-running); recorded in the history.
+  GatedFrame present(double presentS, double nowS = std::nan(""));
 
   bool gated() const { return gated_; }
   // Why the display runs free ("" while gated).

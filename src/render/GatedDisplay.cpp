@@ -74,7 +74,7 @@ GateFrame GatedDisplay::begin(double nowS) {
   frame.resolution = setting_.resolution;
   scene_.setSampleStep(setting_.step);
   scene_.setRenderScale(setting_.resolution);
-  frame.shown = gating_.present(nowS + latencyS_);
+  frame.shown = gating_.present(nowS + latencyS_, nowS);
   scene_.showCardiacTime(frame.shown.fraction);
   return frame;
 }
