@@ -12,7 +12,7 @@ namespace {
 constexpr std::size_t kMeanCycles = 8;  // the plain mean (issue 9: best on PVC-rich rhythms)
 constexpr std::size_t kOrder = 4;       // two spectral peaks: two complex pole pairs
 constexpr std::size_t kFitCycles = 32;  // cycles the AR model is fitted to
-constexpr std::size_t kMinFitCycles = 12;
+constexpr std::size_t kMinFitCycles = 10;
 constexpr std::size_t kMinScored = 4;  // trend predictions scored before it may be used
 constexpr double kErrorMemory = 0.15;  // weight of the newest error in the running errors
 constexpr double kRidge = 1e-3;        // relative Tikhonov term: a near-constant R-R fits 0

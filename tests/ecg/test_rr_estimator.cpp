@@ -113,6 +113,28 @@ TEST(SinusCyclePredictor, FollowsTheRespiratorySwingWhereTheMeanLags) {
   EXPECT_EQ(p.cycles(), 0u);
 }
 
+// At 40 bpm the first 16 beats span 24 s: the AR model is fitted from the 10th cycle on and
+// in use from the 14th (four predictions scored), so the swing is followed from the start.
+TEST(SinusCyclePredictor, FollowsTheSwingFromTheFourteenthCycle) {
+  SinusCyclePredictor p;
+  double t = 0, meanError = 0, trendError = 0;
+  std::vector<double> cycles;
+  for (int k = 0; k < 20; ++k) {
+    const double rr = 1.5 + 0.06 * std::sin(2 * 3.14159265358979 * 0.1 * t);
+    if (k >= 14) {
+      EXPECT_TRUE(p.usingTrend()) << "cycle " << k;
+      double mean = 0;
+      for (std::size_t i = cycles.size() - 8; i < cycles.size(); ++i) mean += cycles[i] / 8;
+      meanError += std::abs(mean - rr);
+      trendError += std::abs(p.predictedS() - rr);
+    }
+    p.add(rr);
+    cycles.push_back(rr);
+    t += rr;
+  }
+  EXPECT_LT(trendError, 0.5 * meanError);
+}
+
 TEST(SinusCyclePredictor, UnpredictableCyclesGiveTheMeanOfTheLastEight) {
   // Independent draws (as in atrial fibrillation): the AR model predicts no better than the
   // mean, and the mean is what is used.
