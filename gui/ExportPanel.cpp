@@ -89,9 +89,8 @@ ExportPanel::ExportPanel() = default;
 ExportPanel::~ExportPanel() = default;
 
 void ExportPanel::draw(CineClock& clock, CardiacScene& scene, CineClock::Clock::time_point now) {
-  // Top right, clear of the main panel on the left.
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 10, 10), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
+  ImGui::SetNextWindowPos(ImVec2(home_[0], home_[1]), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(startCollapsed_, ImGuiCond_FirstUseEver);
   ImGui::Begin("export");
   if (!windowShot.outcome.empty()) {
     message_ = windowShot.outcome;

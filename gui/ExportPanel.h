@@ -37,6 +37,10 @@ class ExportPanel {
   // takes the 3D view's pixels for a pending screenshot or the running movie.
   void afterSceneRender(CardiacScene& scene);
   bool exporting() const { return movie_ && !movie_->done(); }
+  // Where the panel first opens (ImGui screen pixels, its top-left) and whether collapsed.
+  void setHome(float left, float top, bool collapsed) {
+    home_[0] = left, home_[1] = top, startCollapsed_ = collapsed;
+  }
 
  private:
   void drawScreenshot();
@@ -71,6 +75,8 @@ class ExportPanel {
   bool savedInterpolation_ = true;
   int shownFrame_ = -1;     // the movie frame the clock and camera are set for
   int renderedFrame_ = -1;  // the movie frame the window drew last
+  float home_[2] = {12, 152};
+  bool startCollapsed_ = true;
 };
 
 }  // namespace cardio

@@ -83,6 +83,7 @@ ViewerWindow::ViewerWindow(CardiacScene& scene, const ViewerWindowOptions& optio
   const float panelsLeft = options.layout != "single" ? layout_.rect3dMin().x : 0;
   functionPanel_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 68, true);
   tfEditor_->setHome(panelsLeft + 12, layout_.rect3dMin().y + 96, true);
+  exportPanel_.setHome(panelsLeft + 12, layout_.rect3dMin().y + 152, true);
   if (!options.function.empty()) functionPanel_->start(options.function, std::nullopt);
   // Measurements and the workspace: restored now, saved as they change.
   study_ = std::make_unique<StudyWorkspace>(scene_, layout_, options.study, options.workspace);

@@ -1,10 +1,11 @@
 // The viewer's export panel driven through `view --script` (Xvfb): clicks on the panel's
 // controls export an MP4 of the 3D view, which decodes (io/MovieProbe) to the frames, size and
 // rate the panel's settings give, each frame the picture `cardio4d movie` renders for that
-// frame's cardiac time. The clicks are at the panel's controls as it opens on a 640 x 480 window
-// with the 2x2 layout: the "export" window's top-right corner is at (W - 10, 10)
-// (gui/ExportPanel::draw), its rows (ImGui's default font) at the heights below, read off a
-// screenshot of that window. SOFTRC with the cine paused raycasts only when something changed.
+// frame's cardiac time. The clicks are at the panel's controls on a 1000 x 800 window with the
+// 2x2 layout: the "export" panel opens collapsed 152 px below the 3D view's top-left corner
+// (gui/ViewerWindow), below the other five; its arrow, then its rows (ImGui's default font) at
+// the positions below, read off a screenshot of that window. SOFTRC with the cine paused raycasts
+// only when something changed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +29,7 @@ bool haveDisplay() {
 
 // R-R 0.4 s: half a cycle at the panel's 25 fps is round(0.5 x 0.4 x 25) = 5 frames.
 const std::string kInput = "'phantom:size=48,phases=4,hr=150'";
-constexpr int kWidth = 640, kHeight = 480;
+constexpr int kWidth = 1000, kHeight = 800;
 
 // Mean absolute difference over the RGB channels, in 8-bit steps.
 double meanDifference(const RgbaImage& a, const RgbaImage& b) {
@@ -39,21 +40,17 @@ double meanDifference(const RgbaImage& a, const RgbaImage& b) {
   return 255 * sum / (3.0 * a.pixelCount());
 }
 
-// "X Y" of a point given from the window's top-right corner.
-std::string fromRight(int dx, int y) {
-  return std::to_string(kWidth - dx) + " " + std::to_string(y);
-}
-
 TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
   TempDir dir("view-export");
-  // Pause; "R-R cycles" minus three times (2.0 -> 0.5); "Export movie"; wait for the 5 frames.
-  // The cursor rests on the panel before the first click, so that ImGui (which sees a position
-  // one frame late) takes it, not the coronal view below.
-  const std::string minus = "click " + fromRight(143, 136) + "\nwait 100\n";
+  // Pause; expand the panel; "R-R cycles" minus three times (2.0 -> 0.5); "Export movie"; wait
+  // for the 5 frames. The cursor rests on the arrow before the first click, so that ImGui (which
+  // sees a position one frame late) takes it, not the 3D view below.
+  const std::string minus = "click 683 668\nwait 100\n";
   std::ofstream(dir.file("script.txt"))
-      << "key space\nwait 200\nmove " << fromRight(143, 136) << "\nwait 100\n"
-      << minus << minus << minus << "wait 200\nclick " << fromRight(65, 228) << "\nwait 3000\n";
+      << "key space\nwait 200\nmove 522 552\nwait 100\nclick 522 552\nwait 300\nmove 683 668\n"
+      << "wait 100\n"
+      << minus << minus << minus << "wait 200\nclick 760 760\nwait 3000\n";
   const CliRun view =
       cardio4dIn(dir, "view " + kInput + " --mapper softrc --size " + std::to_string(kWidth) + "x" +
                           std::to_string(kHeight) + " --script script.txt");
