@@ -8,13 +8,18 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <vector>
 
 #include "io/ImageFile.h"
 #include "render/CardiacScene.h"
+#include "render/FloatTarget.h"
 
 namespace cardio {
+
+namespace fs = std::filesystem;
 namespace {
 
 // The window's back buffer (framebuffer 0, where VTK blitted and ImGui draws) in a rectangle,
@@ -114,6 +119,14 @@ void ExportPanel::drawScreenshot() {
   ImGui::RadioButton("3D view", &screenshotScope_, 0);
   ImGui::SameLine();
   ImGui::RadioButton("whole window", &screenshotScope_, 1);
+  ImGui::SameLine();
+  // The 3D view in linear float (drawn again through a float target); PNG is what is shown.
+  bool exr = fs::path(screenshotPath_).extension() == ".exr";
+  if (ImGui::Checkbox("EXR", &exr)) {
+    const std::string path = fs::path(screenshotPath_).replace_extension(exr ? ".exr" : ".png");
+    std::snprintf(screenshotPath_, sizeof screenshotPath_, "%s", path.c_str());
+  }
+  if (exr) screenshotScope_ = 0;  // the window's panels exist only in 8 bits
   ImGui::SameLine();
   if (!ImGui::Button("Screenshot")) return;
   if (screenshotScope_ == 0) {
@@ -233,8 +246,13 @@ void ExportPanel::afterSceneRender(CardiacScene& scene) {
   if (screenshotPending_) {
     screenshotPending_ = false;
     try {
-      writeImage(readBackBuffer(view.x, view.y, view.width, view.height), screenshotPath_);
-      message_ = std::string("3D view saved to ") + screenshotPath_ + " (PNG)";
+      // EXR: the linear float colour, drawn again through a float target; PNG: what is shown.
+      const bool exr = fs::path(screenshotPath_).extension() == ".exr";
+      writeImage(exr ? renderFloat(scene.renderer())
+                     : readBackBuffer(view.x, view.y, view.width, view.height),
+                 screenshotPath_);
+      message_ =
+          std::string("3D view saved to ") + screenshotPath_ + (exr ? " (EXR, float)" : " (PNG)");
       messageIsError_ = false;
     } catch (const std::exception& e) {
       message_ = e.what();

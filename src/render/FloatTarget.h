@@ -4,6 +4,7 @@
 // precision.
 class vtkFramebufferPass;
 class vtkRenderWindow;
+class vtkRenderer;
 
 #include "core/RgbaImage.h"
 
@@ -11,5 +12,10 @@ namespace cardio {
 
 // The w x h colour of the last frame `target` drew in `window` (made current).
 RgbaImage downloadColor(vtkRenderWindow* window, vtkFramebufferPass* target, int w, int h);
+
+// `renderer`'s viewport drawn once more through an RGBA32F target in its own window (whose
+// context is current; the phases stay resident), its pass restored after: the linear float
+// colour of a view the window shows in 8 bits (the 3D view's EXR screenshot).
+RgbaImage renderFloat(vtkRenderer* renderer);
 
 }  // namespace cardio

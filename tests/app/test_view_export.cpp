@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "io/ImageFile.h"
 #include "io/MovieProbe.h"
 #include "support/CliRun.h"
 
@@ -46,9 +47,9 @@ TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
   // Pause; expand the panel; "R-R cycles" minus three times (2.0 -> 0.5); "Export movie"; wait
   // for the 5 frames. The cursor rests on the arrow before the first click, so that ImGui (which
   // sees a position one frame late) takes it, not the 3D view below.
-  const std::string minus = "click 683 668\nwait 100\n";
+  const std::string minus = "click 708 668\nwait 100\n";
   std::ofstream(dir.file("script.txt"))
-      << "key space\nwait 200\nmove 522 552\nwait 100\nclick 522 552\nwait 300\nmove 683 668\n"
+      << "key space\nwait 200\nmove 522 552\nwait 100\nclick 522 552\nwait 300\nmove 708 668\n"
       << "wait 100\n"
       << minus << minus << minus << "wait 200\nclick 760 760\nwait 3000\n";
   const CliRun view =
@@ -86,6 +87,39 @@ TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
     EXPECT_LT(own, 5.0) << k;
     EXPECT_LT(own + 0.5, other) << k << ": " << own << " against " << other;
   }
+}
+
+// The 3D view as a PNG (what is shown) and, with the panel's EXR box, as linear float: the same
+// picture, the EXR within an 8-bit step of the PNG but not rounded to 8 bits. HWRC, whose own
+// target is float (SOFTRC's view is an 8-bit texture).
+TEST(ViewExport, TheThreeDViewAsPngAndAsFloatExr) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+  TempDir dir("view-exr");
+  std::ofstream(dir.file("script.txt"))
+      << "key space\nwait 200\nmove 522 552\nwait 100\nclick 522 552\nwait 300\n"
+      << "move 805 601\nwait 100\nclick 805 601\nwait 300\n"  // Screenshot (PNG)
+      << "move 724 601\nwait 100\nclick 724 601\nwait 100\n"  // EXR
+      << "click 805 601\nwait 300\n";                         // Screenshot (EXR)
+  const CliRun view =
+      cardio4dIn(dir, "view " + kInput + " --mapper hwrc --size " + std::to_string(kWidth) + "x" +
+                          std::to_string(kHeight) + " --script script.txt");
+  ASSERT_EQ(view.status, 0) << view.err;
+  const RgbaImage png = readImage(dir.file("cardio4d-screenshot.png"));
+  const RgbaImage exr = readImage(dir.file("cardio4d-screenshot.exr"));
+  ASSERT_EQ(png.width(), kWidth / 2);
+  ASSERT_EQ(png.height(), (kHeight - 20) / 2);
+  ASSERT_TRUE(exr.sameSize(png));
+  std::size_t far = 0, between = 0, lit = 0;
+  for (std::size_t p = 0; p < png.pixelCount(); ++p)
+    for (int ch = 0; ch < 3; ++ch) {
+      const double e = 255 * exr.rgba()[4 * p + ch], g = 255 * png.rgba()[4 * p + ch];
+      if (std::abs(e - g) > 1.0) ++far;
+      if (e > 1.0) ++lit;
+      if (std::abs(e - std::round(e)) > 0.01) ++between;
+    }
+  EXPECT_LT(far, png.pixelCount() / 100);  // the same picture...
+  EXPECT_GT(lit, png.pixelCount());        // ...with the heart and background in it...
+  EXPECT_GT(between, lit / 2);             // ...in float, not 8-bit steps
 }
 
 }  // namespace
