@@ -12,18 +12,9 @@
 
 #include "Layout.h"
 #include "core/Reslicer.h"
+#include "core/TextFormat.h"
 
 namespace cardio {
-namespace {
-
-std::string format(const char* pattern, double a, double b = 0, double c = 0) {
-  char text[128];
-  std::snprintf(text, sizeof text, pattern, a, b, c);
-  return text;
-}
-
-}  // namespace
-
 MeasurementPanel::MeasurementPanel(MeasurementSet& set, MeasurementTool& tool)
     : set_(set), tool_(tool) {}
 
@@ -74,17 +65,17 @@ const RoiStatistics* MeasurementPanel::statistics(int id) const {
 std::string MeasurementPanel::label(const Measurement& m) const {
   switch (m.kind) {
     case MeasurementKind::Distance:
-      return format("%.1f mm", distanceMm(m));
+      return formatNumbers("%.1f mm", distanceMm(m));
     case MeasurementKind::Angle:
-      return format("%.1f\xc2\xb0", angleDegrees(m));
+      return formatNumbers("%.1f\xc2\xb0", angleDegrees(m));
     case MeasurementKind::Point:
       return m.text;
     case MeasurementKind::Ellipse:
     case MeasurementKind::Polygon: {
       const RoiStatistics* s = m.id ? statistics(m.id) : nullptr;
-      if (!s || !s->pixels) return format("%.1f mm\xc2\xb2", roiAreaMm2(m));
-      return format("mean %.1f \xc2\xb1 %.1f HU, %.1f mm\xc2\xb2", s->meanHu, s->sdHu,
-                    roiAreaMm2(m));
+      if (!s || !s->pixels) return formatNumbers("%.1f mm\xc2\xb2", roiAreaMm2(m));
+      return formatNumbers("mean %.1f \xc2\xb1 %.1f HU, %.1f mm\xc2\xb2", s->meanHu, s->sdHu,
+                           roiAreaMm2(m));
     }
   }
   return "";

@@ -4,23 +4,18 @@
 #include <cstdio>
 
 #include "core/Reslicer.h"
+#include "core/TextFormat.h"
 #include "core/RoiStatistics.h"
 
 namespace cardio {
 namespace {
-
-std::string format(const char* pattern, double a, double b = 0, double c = 0) {
-  char text[160];
-  std::snprintf(text, sizeof text, pattern, a, b, c);
-  return text;
-}
 
 std::string phaseText(std::size_t phase) { return "phase " + std::to_string(phase); }
 
 // The statistics of an ROI at `phase` (see the header's rule), as one cell.
 std::string roiValue(const Measurement& m, const PhaseSeries& series, std::size_t phase,
                      bool shownPhase) {
-  const std::string area = format("area %.1f mm\xc2\xb2", roiAreaMm2(m));
+  const std::string area = formatNumbers("area %.1f mm\xc2\xb2", roiAreaMm2(m));
   if (phase >= series.size())
     return area + "; " + phaseText(phase) + " is not in this study (" +
            std::to_string(series.size()) + " phases): no statistics";
@@ -29,8 +24,8 @@ std::string roiValue(const Measurement& m, const PhaseSeries& series, std::size_
   const RoiStatistics r =
       roiStatistics(m, plane, Reslicer().reslice(series.phase(phase).volume, plane));
   if (r.pixels == 0) return area + "; outside the volume: no statistics";
-  return format("mean %.1f \xc2\xb1 %.1f HU, ", r.meanHu, r.sdHu) +
-         format("min %.1f HU, max %.1f HU, ", r.minHu, r.maxHu) + area + " (" +
+  return formatNumbers("mean %.1f \xc2\xb1 %.1f HU, ", r.meanHu, r.sdHu) +
+         formatNumbers("min %.1f HU, max %.1f HU, ", r.minHu, r.maxHu) + area + " (" +
          std::to_string(r.pixels) + " pixels at " + phaseText(phase) +
          (shownPhase ? ", the phase shown)" : ")");
 }
@@ -38,11 +33,11 @@ std::string roiValue(const Measurement& m, const PhaseSeries& series, std::size_
 std::string value(const Measurement& m, const PhaseSeries& series, std::size_t shown) {
   switch (m.kind) {
     case MeasurementKind::Distance:
-      return format("%.1f mm", distanceMm(m));
+      return formatNumbers("%.1f mm", distanceMm(m));
     case MeasurementKind::Angle:
-      return format("%.1f\xc2\xb0", angleDegrees(m));
+      return formatNumbers("%.1f\xc2\xb0", angleDegrees(m));
     case MeasurementKind::Point:
-      return format("(%.1f, %.1f, %.1f) mm", m.points[0][0], m.points[0][1], m.points[0][2]);
+      return formatNumbers("(%.1f, %.1f, %.1f) mm", m.points[0][0], m.points[0][1], m.points[0][2]);
     case MeasurementKind::Ellipse:
     case MeasurementKind::Polygon:
       return roiValue(m, series, m.phase.value_or(shown), !m.phase);

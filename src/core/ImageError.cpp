@@ -20,7 +20,7 @@ void requireSameSize(const RgbaImage& a, const RgbaImage& b) {
 template <typename Selected>
 ImageError measure(const RgbaImage& a, const RgbaImage& b, Selected selected) {
   ImageError e;
-  double sumSq = 0.0;
+  double sumSq = 0.0, sumAbs = 0.0;
   const float* pa = a.rgba().data();
   const float* pb = b.rgba().data();
   for (std::size_t p = 0; p < a.pixelCount(); ++p) {
@@ -29,10 +29,12 @@ ImageError measure(const RgbaImage& a, const RgbaImage& b, Selected selected) {
     for (int c = 0; c < 3; ++c) {
       const double d = 255.0 * (static_cast<double>(pa[4 * p + c]) - pb[4 * p + c]);
       sumSq += d * d;
+      sumAbs += std::abs(d);
       e.maxAbs = std::max(e.maxAbs, std::abs(d));
     }
   }
   e.rmse = e.pixels ? std::sqrt(sumSq / (3.0 * e.pixels)) : 0.0;
+  e.meanAbs = e.pixels ? sumAbs / (3.0 * e.pixels) : 0.0;
   e.psnr = e.rmse > 0 ? 20.0 * std::log10(255.0 / e.rmse) : std::numeric_limits<double>::infinity();
   return e;
 }

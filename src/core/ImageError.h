@@ -1,6 +1,6 @@
 #pragma once
 // How far one rendering is from another, on the 0..255 scale the paper's comparisons use:
-// root-mean-square and largest absolute difference over the RGB channels, and PSNR. Measured
+// root-mean-square, mean and largest absolute difference over the RGB channels, and PSNR. Measured
 // over the volume's screen footprint (background pixels would dilute the error), over a mask,
 // or over the whole image.
 #include <cstddef>
@@ -12,9 +12,10 @@
 namespace cardio {
 
 struct ImageError {
-  double rmse = 0.0;    // 0..255 scale
-  double maxAbs = 0.0;  // 0..255 scale
-  double psnr = 0.0;    // dB against a peak of 255; +inf for identical images
+  double rmse = 0.0;     // 0..255 scale
+  double maxAbs = 0.0;   // 0..255 scale
+  double meanAbs = 0.0;  // 0..255 scale
+  double psnr = 0.0;     // dB against a peak of 255; +inf for identical images
   std::size_t pixels = 0;
 
   // Pixels where either image has alpha > alphaThreshold. All functions throw

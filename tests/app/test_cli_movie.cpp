@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/ImageError.h"
 #include "io/ImageFile.h"
 #include "io/MovieProbe.h"
 #include "support/TempDir.h"
@@ -46,15 +47,6 @@ int maxDifference(const RgbaImage& a, const RgbaImage& b) {
   for (std::size_t i = 0; i < a.rgba().size(); ++i)
     if (i % 4 != 3) worst = std::max(worst, std::abs(a.rgba()[i] - b.rgba()[i]));
   return static_cast<int>(std::lround(worst * 255));
-}
-
-// Mean absolute difference over the RGB channels, in 8-bit steps.
-double meanDifference(const RgbaImage& a, const RgbaImage& b) {
-  EXPECT_TRUE(a.sameSize(b));
-  double sum = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch) sum += std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
-  return 255 * sum / (3.0 * a.pixelCount());
 }
 
 TEST(CliMovie, Mp4DecodesToTheFramesSizeAndRateAskedFor) {
@@ -96,9 +88,9 @@ TEST(CliMovie, Mp4FramesAreThePngFrames) {
   };
   for (int i : {0, 6, 15}) {
     const RgbaImage decoded = MovieProbe::frame(mp4, i);
-    const double own = meanDifference(decoded, png(i));
+    const double own = ImageError::whole(decoded, png(i)).meanAbs;
     EXPECT_LT(own, 5.0) << i;
-    EXPECT_LT(own, meanDifference(decoded, png((i + 4) % 16))) << i;
+    EXPECT_LT(own, ImageError::whole(decoded, png((i + 4) % 16)).meanAbs) << i;
   }
 }
 

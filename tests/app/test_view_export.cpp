@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ImageError.h"
 #include "io/ImageFile.h"
 #include "io/MovieProbe.h"
 #include "support/CliRun.h"
@@ -31,15 +32,6 @@ bool haveDisplay() {
 // R-R 0.4 s: half a cycle at the panel's 25 fps is round(0.5 x 0.4 x 25) = 5 frames.
 const std::string kInput = "'phantom:size=48,phases=4,hr=150'";
 constexpr int kWidth = 1000, kHeight = 800;
-
-// Mean absolute difference over the RGB channels, in 8-bit steps.
-double meanDifference(const RgbaImage& a, const RgbaImage& b) {
-  EXPECT_TRUE(a.sameSize(b));
-  double sum = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch) sum += std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
-  return 255 * sum / (3.0 * a.pixelCount());
-}
 
 TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
@@ -82,7 +74,7 @@ TEST(ViewExport, ThePanelExportsAnMp4OfThe3dView) {
     double own = 1e9, other = 1e9;
     for (int j = 0; j < 5; ++j) {
       double& nearest = phaseOf[j] == phaseOf[k] ? own : other;
-      nearest = std::min(nearest, meanDifference(frame, reference[j]));
+      nearest = std::min(nearest, ImageError::whole(frame, reference[j]).meanAbs);
     }
     EXPECT_LT(own, 5.0) << k;
     EXPECT_LT(own + 0.5, other) << k << ": " << own << " against " << other;

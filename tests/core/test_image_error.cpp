@@ -39,10 +39,12 @@ TEST(ImageError, MeasuresOnTheFootprintOnly) {
   EXPECT_EQ(e.pixels, 2u);
   EXPECT_NEAR(e.rmse, std::sqrt((9.0 + 36.0) / 6.0), 1e-4);
   EXPECT_NEAR(e.maxAbs, 6.0, 1e-4);
+  EXPECT_NEAR(e.meanAbs, (3.0 + 6.0) / 6.0, 1e-4);
   EXPECT_NEAR(e.psnr, 20 * std::log10(255 / e.rmse), 1e-9);
   const ImageError all = ImageError::whole(a, b);
   EXPECT_EQ(all.pixels, 4u);
   EXPECT_NEAR(all.maxAbs, 100.0, 1e-4);
+  EXPECT_NEAR(all.meanAbs, (3.0 + 6.0 + 100.0) / 12.0, 1e-4);
   const ImageError one = ImageError::masked(a, b, {0, 0, 0, 1});
   EXPECT_EQ(one.pixels, 1u);
   EXPECT_NEAR(one.rmse, 100.0 / std::sqrt(3.0), 1e-3);

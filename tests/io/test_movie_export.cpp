@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/ImageError.h"
 #include "io/Base64.h"
 #include "io/ImageFile.h"
 #include "io/MovieExport.h"
@@ -95,14 +96,6 @@ TEST(MovieWriter, Mp4HoldsEveryFrameAtTheRate) {
   EXPECT_NEAR(probe.durationS, 2.0, 1e-6);
 }
 
-// Mean absolute difference over the RGB channels, 8-bit steps.
-double meanDifference(const RgbaImage& a, const RgbaImage& b) {
-  double sum = 0;
-  for (std::size_t p = 0; p < a.pixelCount(); ++p)
-    for (int ch = 0; ch < 3; ++ch) sum += std::abs(a.rgba()[4 * p + ch] - b.rgba()[4 * p + ch]);
-  return 255 * sum / (3.0 * a.pixelCount());
-}
-
 // H.264 is lossy: each decoded frame is near the one sent (CRF 20, 4:2:0), and nearer to it than
 // to its neighbours, so the frames come back in order.
 TEST(MovieWriter, DecodedFramesAreTheFramesSentInOrder) {
@@ -114,11 +107,11 @@ TEST(MovieWriter, DecodedFramesAreTheFramesSentInOrder) {
   for (int i : {0, 4, 9}) {
     const RgbaImage decoded = MovieProbe::frame(path, i);
     ASSERT_EQ(decoded.width(), 64);
-    const double own = meanDifference(decoded, testFrame(64, 48, i));
+    const double own = ImageError::whole(decoded, testFrame(64, 48, i)).meanAbs;
     EXPECT_LT(own, 6.0) << i;
     for (int other : {i - 1, i + 1}) {
       if (other < 0 || other >= 10) continue;
-      const double neighbour = meanDifference(decoded, testFrame(64, 48, other));
+      const double neighbour = ImageError::whole(decoded, testFrame(64, 48, other)).meanAbs;
       EXPECT_LT(own, neighbour) << i << " " << other;
     }
   }
