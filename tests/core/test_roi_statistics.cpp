@@ -234,7 +234,8 @@ TEST(RoiStatistics, PhantomBloodPoolIsTheBloodHu) {
   PhantomOptions options = PhantomOptions::parse("size=64,phases=2,noise=0");
   const HeartPhantom phantom(options);
   const PhaseSeries series = phantom.generate();
-  const PhantomSolid& lv = phantom.anatomy(0).chamber("LV").cavity;
+  const PhantomAnatomy anatomy = phantom.anatomy(0);  // by value: keep it for the reference
+  const PhantomSolid& lv = anatomy.chamber("LV").cavity;
   Vec3 c{};
   for (int i = 0; i < 3; ++i) c[i] = (lv.lower()[i] + lv.upper()[i]) / 2;
   ASSERT_TRUE(lv.contains(c));
