@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/StereoComposer.h"
+#include "render/FloatTarget.h"
 
 namespace cardio {
 
@@ -131,12 +132,7 @@ RgbaImage StereoDisplay::renderEye(vtkCamera* mono, const StereoRig& rig, Stereo
   StereoCamera::apply(mono, rig, eye, eye_);
   renderer_->SetActiveCamera(eye_);
   window_->Render();
-  vtkNew<vtkFloatArray> pixels;
-  window_->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, pixels);
-  RgbaImage image(width, height);
-  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * image.pixelCount(),
-            image.rgba().begin());
-  return image;
+  return readWindow(window_, width, height);
 }
 
 void StereoDisplay::renderComposed(vtkCamera* mono, int windowWidth, int height) {

@@ -6,9 +6,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -24,7 +22,9 @@
 #include "ScriptPlayer.h"
 #include "StateJson.h"
 #include "StudyWorkspace.h"
+#include "BackBuffer.h"
 #include "ecg/LiveGating.h"
+#include "io/ImageFile.h"
 #include "render/CardiacScene.h"
 #include "render/GatedDisplay.h"
 
@@ -350,29 +350,10 @@ void ViewerWindow::drawOverlay(CineClock::Clock::time_point now, double nowS) {
 }
 
 void ViewerWindow::saveScreenshot(const std::string& path) {
-  // GL entry points past 1.1 come from the context (GLFW's loader), not from libGL's exports.
-  using BindFramebuffer = void (*)(unsigned, unsigned);
-  using ReadPixels = void (*)(int, int, int, int, unsigned, unsigned, void*);
-  using ReadBuffer = void (*)(unsigned);
-  const auto bind = reinterpret_cast<BindFramebuffer>(glfwGetProcAddress("glBindFramebuffer"));
-  const auto read = reinterpret_cast<ReadPixels>(glfwGetProcAddress("glReadPixels"));
-  const auto buffer = reinterpret_cast<ReadBuffer>(glfwGetProcAddress("glReadBuffer"));
-  constexpr unsigned kReadFramebuffer = 0x8CA8, kBack = 0x0405, kRgb = 0x1907,
-                     kUnsignedByte = 0x1401;
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(width, height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  bind(kReadFramebuffer, 0);  // the window's own, where ImGui drew over VTK's blit
-  buffer(kBack);
-  read(0, 0, width, height, kRgb, kUnsignedByte,
-       image->GetScalarPointer());  // rows bottom up, as VTK's
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(image);
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path))
+  writeImage(readBackBuffer(0, 0, width, height), path);  // scene and panels, as drawn
+  if (!std::filesystem::exists(path))
     throw std::runtime_error("cannot write the screenshot " + path);
   std::cout << "view: screenshot " << path << "\n";
 }

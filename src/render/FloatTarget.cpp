@@ -1,5 +1,6 @@
 #include "render/FloatTarget.h"
 
+#include <vtkFloatArray.h>
 #include <vtkFramebufferPass.h>
 #include <vtkNew.h>
 #include <vtkPixelBufferObject.h>
@@ -13,6 +14,15 @@
 #include <algorithm>
 
 namespace cardio {
+
+RgbaImage readWindow(vtkRenderWindow* window, int w, int h) {
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, w - 1, h - 1, 0, pixels);
+  RgbaImage image(w, h);
+  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * image.pixelCount(),
+            image.rgba().begin());
+  return image;
+}
 
 RgbaImage downloadColor(vtkRenderWindow* window, vtkFramebufferPass* target, int w, int h) {
   window->MakeCurrent();

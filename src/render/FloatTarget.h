@@ -10,6 +10,9 @@ class vtkRenderer;
 
 namespace cardio {
 
+// The window's own w x h pixels (its 8-bit colour buffer) as an RgbaImage, row 0 at the bottom.
+RgbaImage readWindow(vtkRenderWindow* window, int w, int h);
+
 // The w x h colour of the last frame `target` drew in `window` (made current).
 RgbaImage downloadColor(vtkRenderWindow* window, vtkFramebufferPass* target, int w, int h);
 

@@ -7,7 +7,6 @@
 
 #include <vtkCamera.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
-#include <vtkFloatArray.h>
 #include <vtkFramebufferPass.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
@@ -103,15 +102,6 @@ RenderResult renderExact(const Volume& volume, const TransferFunction& tf,
   RenderResult result = renderRays(raycaster, settings, volume, request);
   result.step = 0.0;  // continuous: no sampling step
   return result;
-}
-
-RgbaImage readWindow(vtkRenderWindow* window, int w, int h) {
-  vtkNew<vtkFloatArray> pixels;
-  window->GetRGBAPixelData(0, 0, w - 1, h - 1, 0, pixels);
-  RgbaImage image(w, h);
-  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * image.pixelCount(),
-            image.rgba().begin());
-  return image;
 }
 
 // Renders with a VTK volume mapper in an off-screen window; the first render (texture upload,

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include "render/CardiacScene.h"
+#include "render/FloatTarget.h"
 #include "render/SharedXDisplay.h"
 
 namespace cardio {
@@ -35,12 +35,7 @@ RgbaImage SceneSnapshot::render() {
     notice_ = failed;
     window_->Render();
   }
-  vtkNew<vtkFloatArray> pixels;
-  window_->GetRGBAPixelData(0, 0, width_ - 1, height_ - 1, 0, pixels);
-  RgbaImage image(width_, height_);
-  std::copy(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * image.pixelCount(),
-            image.rgba().begin());
-  return image;
+  return readWindow(window_, width_, height_);
 }
 
 }  // namespace cardio
