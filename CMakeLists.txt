@@ -30,7 +30,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
-# MP4/H.264 movie export (io/MovieWriter): Debian's FFmpeg 5.1.
+# MP4/H.264 movie export (io/export/MovieWriter): Debian's FFmpeg 5.1.
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 if(CARDIO4D_BUILD_GUI)
   find_package(glfw3 REQUIRED)

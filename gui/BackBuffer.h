@@ -1,7 +1,7 @@
 #pragma once
 // Reading the window's back buffer: framebuffer 0, where VTK blitted the scene and ImGui draws
 // the panels (screenshots and movies of the window or one view).
-#include "core/RgbaImage.h"
+#include "core/raycast/RgbaImage.h"
 
 namespace cardio {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "BackBuffer.h"
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 #include "render/CardiacScene.h"
 #include "render/FloatTarget.h"
 

@@ -4,8 +4,8 @@
 // ending in '/', a PNG sequence) at the heart's own rate or a chosen one, optionally orbiting,
 // with a progress bar and Cancel. The movie runs frame by frame inside the main loop, so the
 // window stays live: the panel pauses the cine clock at the next frame's cardiac time
-// (io/MovieExport) and turns the camera; the window draws that frame as usual, and its pixels
-// are encoded: the 3D view's in afterSceneRender, before the panels cover it; the whole
+// (io/export/MovieExport) and turns the camera; the window draws that frame as usual, and its
+// pixels are encoded: the 3D view's in afterSceneRender, before the panels cover it; the whole
 // window's while ImGui renders, after every panel. An MP4 of an odd-sized view drops its last
 // column or row (H.264 4:2:0 needs even sizes).
 #include <memory>
@@ -15,7 +15,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/CineClock.h"
-#include "io/MovieExport.h"
+#include "io/export/MovieExport.h"
 
 class vtkCamera;
 struct ImDrawCmd;

@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "MprView.h"
-#include "core/ChamberSeedFinder.h"
-#include "core/PeriodicFit.h"
+#include "core/analysis/ChamberSeedFinder.h"
+#include "core/analysis/PeriodicFit.h"
 
 namespace cardio {
 

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "MprTool.h"
-#include "core/ChamberOutline.h"
-#include "core/VentricularFunction.h"
+#include "core/analysis/ChamberOutline.h"
+#include "core/analysis/VentricularFunction.h"
 #include "render/ChamberSurface.h"
 
 class vtkPolyData;

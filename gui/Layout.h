@@ -17,8 +17,8 @@
 #include "LayoutState.h"
 #include "MprTool.h"
 #include "MprView.h"
-#include "core/LinkedCrosshair.h"
-#include "core/WindowLevel.h"
+#include "core/mpr/LinkedCrosshair.h"
+#include "core/mpr/WindowLevel.h"
 
 namespace cardio {
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "Layout.h"
-#include "core/Reslicer.h"
+#include "core/mpr/Reslicer.h"
 #include "core/TextFormat.h"
 
 namespace cardio {

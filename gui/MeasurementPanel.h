@@ -15,7 +15,7 @@
 
 #include "MeasurementTool.h"
 #include "core/PhaseSeries.h"
-#include "core/RoiStatistics.h"
+#include "core/analysis/RoiStatistics.h"
 
 namespace cardio {
 

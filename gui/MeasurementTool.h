@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "MprTool.h"
-#include "core/MeasurementSet.h"
+#include "core/workspace/MeasurementSet.h"
 
 namespace cardio {
 

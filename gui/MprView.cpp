@@ -10,8 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/OrientationLabels.h"
-#include "core/Reslicer.h"
+#include "core/mpr/OrientationLabels.h"
+#include "core/mpr/Reslicer.h"
 
 namespace cardio {
 

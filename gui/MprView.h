@@ -1,7 +1,7 @@
 #pragma once
 // One MPR view of the workstation (axial, coronal or sagittal, tilted by the linked crosshair):
 // its rectangle in the window, its plane through the 4D series at the cardiac time the 3D view
-// shows (core/Reslicer, both cores, the bracketing phases blended), the windowed image as a GL
+// shows (core/mpr/Reslicer, both cores, the bracketing phases blended), the windowed image as a GL
 // texture drawn by ImGui, and its overlay: orientation letters, a scale bar in mm and the other
 // two planes' crosshair lines. It reslices only when the plane, the cardiac time, the slab or the
 // size changed, and re-windows only when the window/level changed.
@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "core/LinkedCrosshair.h"
+#include "core/mpr/LinkedCrosshair.h"
 #include "core/PhaseSeries.h"
-#include "core/ReslicePlane.h"
-#include "core/SlabMode.h"
-#include "core/SliceImage.h"
-#include "core/WindowLevel.h"
+#include "core/mpr/ReslicePlane.h"
+#include "core/mpr/SlabMode.h"
+#include "core/mpr/SliceImage.h"
+#include "core/mpr/WindowLevel.h"
 
 namespace cardio {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/InputScript.h"
+#include "core/workspace/InputScript.h"
 
 struct GLFWwindow;
 

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/StereoComposer.h"
+#include "core/raycast/StereoComposer.h"
 #include "render/FloatTarget.h"
 
 namespace cardio {

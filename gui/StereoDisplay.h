@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/RgbaImage.h"
+#include "core/raycast/RgbaImage.h"
 #include "render/StereoCamera.h"
 
 class vtkCallbackCommand;

@@ -8,8 +8,8 @@
 #include <iostream>
 
 #include "Layout.h"
-#include "io/WorkspaceAutosave.h"
-#include "io/WorkspaceFile.h"
+#include "io/export/WorkspaceAutosave.h"
+#include "io/export/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 
 namespace cardio {

@@ -14,8 +14,8 @@
 #include "MeasurementPanel.h"
 #include "MeasurementTool.h"
 #include "core/CineClock.h"
-#include "core/MeasurementSet.h"
-#include "core/Workspace.h"
+#include "core/workspace/MeasurementSet.h"
+#include "core/workspace/Workspace.h"
 
 namespace cardio {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "io/PresetLibrary.h"
-#include "io/TransferFunctionFile.h"
+#include "io/export/TransferFunctionFile.h"
 #include "render/CardiacScene.h"
 
 namespace cardio {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/HuHistogram.h"
-#include "core/TransferFunctionEdit.h"
+#include "core/analysis/HuHistogram.h"
+#include "core/raycast/TransferFunctionEdit.h"
 
 namespace cardio {
 

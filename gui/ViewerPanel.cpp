@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/TransferFunction.h"
+#include "core/raycast/TransferFunction.h"
 #include "StereoDisplay.h"
 #include "VoiBoxWidget.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "render/CardiacScene.h"
 #include "io/PresetLibrary.h"
 

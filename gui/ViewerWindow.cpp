@@ -24,7 +24,7 @@
 #include "StudyWorkspace.h"
 #include "BackBuffer.h"
 #include "ecg/LiveGating.h"
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 #include "render/CardiacScene.h"
 #include "render/GatedDisplay.h"
 

@@ -24,7 +24,7 @@
 #include "ViewerPanel.h"
 #include "VoiBoxWidget.h"
 #include "core/CineClock.h"
-#include "core/RenderScaleControl.h"
+#include "core/raycast/RenderScaleControl.h"
 
 struct GLFWwindow;
 class vtkGenericOpenGLRenderWindow;
@@ -66,7 +66,7 @@ struct ViewerWindowOptions {
   // exitAfterSeconds waits for it.
   std::string function;
   // The 3D view's render scale while the free-running cine plays or the camera moves: 0 picks
-  // it each frame to hold the phase interval (core/RenderScaleControl), else fixed (0, 1].
+  // it each frame to hold the phase interval (core/raycast/RenderScaleControl), else fixed (0, 1].
   double renderScale = 0;
 };
 

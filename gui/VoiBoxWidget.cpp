@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "render/CardiacScene.h"
 
 namespace cardio {

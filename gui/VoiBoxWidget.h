@@ -5,11 +5,11 @@
 // world -> display transform as vtkRenderer::WorldToDisplay). A left-button press on a handle
 // takes the mouse before the camera control: dragging a face handle moves that face along its
 // normal, dragging the centre handle (or any handle with Shift) moves the whole box; the box
-// stays inside the volume with sides of at least two voxels (core/VoiBox). Every move goes to
-// CardiacScene::setMultiresolution at once, keeping n and the adjustment (uniforms only, nothing
+// stays inside the volume with sides of at least two voxels (core/raycast/VoiBox). Every move goes
+// to CardiacScene::setMultiresolution at once, keeping n and the adjustment (uniforms only, nothing
 // rebuilt, so it works while the heart beats); the panel's sliders read the box back. Shown only
 // while the scene has a VOI, with a mapper that has multiresolution, and in mono.
-#include "core/VoiBox.h"
+#include "core/raycast/VoiBox.h"
 
 namespace cardio {
 

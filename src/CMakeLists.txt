@@ -1,6 +1,6 @@
 # One library per pipeline stage; arrows point one way: core <- ecg, io <- render <- bench <- app,
 # gui.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(cardio_core STATIC ${CORE_SOURCES})
 target_include_directories(cardio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cardio_core PUBLIC Threads::Threads nlohmann_json::nlohmann_json)
@@ -9,7 +9,7 @@ file(GLOB ECG_SOURCES CONFIGURE_DEPENDS ecg/*.cpp)
 add_library(cardio_ecg STATIC ${ECG_SOURCES})
 target_link_libraries(cardio_ecg PUBLIC cardio_core PkgConfig::LIBUSB PkgConfig::SERIALPORT)
 
-file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
+file(GLOB_RECURSE IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(cardio_io STATIC ${IO_SOURCES})
 target_link_libraries(cardio_io PUBLIC cardio_core cardio_ecg
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage OpenEXR::OpenEXR ZLIB::ZLIB

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "bench/BenchmarkPlot.h"
-#include "core/ChamberSeedFinder.h"
-#include "core/PeriodicFit.h"
+#include "core/analysis/ChamberSeedFinder.h"
+#include "core/analysis/PeriodicFit.h"
 
 namespace cardio {
 

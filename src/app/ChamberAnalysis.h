@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/PhaseSeries.h"
-#include "core/VentricularFunction.h"
+#include "core/analysis/VentricularFunction.h"
 #include "core/VolumeGeometry.h"
 
 namespace cardio {

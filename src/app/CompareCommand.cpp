@@ -6,7 +6,7 @@
 #include "ArgParser.h"
 #include "Command.h"
 #include "core/ImageError.h"
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 
 namespace cardio {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "ArgParser.h"
-#include "io/DicomExportOptions.h"
+#include "io/dicom/DicomExportOptions.h"
 
 namespace cardio {
 

@@ -15,8 +15,8 @@
 #include "core/Median.h"
 #include "ecg/BeatDetector.h"
 #include "ecg/DetectionScore.h"
-#include "io/EcgRecordLoader.h"
-#include "io/OpenEcgSource.h"
+#include "io/ecg/EcgRecordLoader.h"
+#include "io/ecg/OpenEcgSource.h"
 
 namespace cardio {
 namespace {

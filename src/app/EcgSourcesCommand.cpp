@@ -13,7 +13,7 @@
 #include "Command.h"
 #include "ecg/SerialPort.h"
 #include "ecg/UsbEcgSource.h"
-#include "io/OpenEcgSource.h"
+#include "io/ecg/OpenEcgSource.h"
 
 namespace cardio {
 namespace {

@@ -8,10 +8,10 @@
 #include "ArgParser.h"
 #include "Command.h"
 #include "DicomExportArgs.h"
-#include "io/DicomSecondaryCapture.h"
-#include "io/DicomSeriesWriter.h"
-#include "io/ImageFile.h"
-#include "io/SeriesLoader.h"
+#include "io/dicom/DicomSecondaryCapture.h"
+#include "io/dicom/DicomSeriesWriter.h"
+#include "io/export/ImageFile.h"
+#include "io/volume/SeriesLoader.h"
 
 namespace cardio {
 namespace {

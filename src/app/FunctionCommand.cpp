@@ -10,7 +10,7 @@
 #include "Command.h"
 #include "NanOption.h"
 #include "ChamberAnalysis.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 
 namespace cardio {
 namespace {

@@ -16,7 +16,7 @@
 #include "ecg/GateSimulation.h"
 #include "ecg/SyncError.h"
 #include "core/Median.h"
-#include "io/EcgRecordLoader.h"
+#include "io/ecg/EcgRecordLoader.h"
 #include "bench/BenchmarkPlot.h"
 
 namespace cardio {

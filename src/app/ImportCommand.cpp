@@ -8,8 +8,8 @@
 
 #include "ArgParser.h"
 #include "Command.h"
-#include "io/DicomSeriesReader.h"
-#include "io/SeriesLoader.h"
+#include "io/dicom/DicomSeriesReader.h"
+#include "io/volume/SeriesLoader.h"
 
 namespace cardio {
 namespace {

@@ -6,7 +6,7 @@
 #include "ArgParser.h"
 #include "NanOption.h"
 #include "Command.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 
 namespace cardio {
 namespace {

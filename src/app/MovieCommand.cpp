@@ -19,10 +19,10 @@
 #include "NanOption.h"
 #include "SizeOption.h"
 #include "ViewHeadless.h"
-#include "io/MovieExport.h"
-#include "io/MovieProbe.h"
+#include "io/export/MovieExport.h"
+#include "io/export/MovieProbe.h"
 #include "io/PresetLibrary.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/CardiacScene.h"
 #include "render/SceneSnapshot.h"
 

@@ -1,8 +1,8 @@
 #pragma once
 // `--nan replace|refuse`, taken by every command that loads an INPUT (info, render, view,
-// bench): what happens to NaN and ±Inf voxels of a floating-point file (io/NanPolicy.h).
+// bench): what happens to NaN and ±Inf voxels of a floating-point file (io/volume/NanPolicy.h).
 #include "ArgParser.h"
-#include "io/NanPolicy.h"
+#include "io/volume/NanPolicy.h"
 
 namespace cardio {
 

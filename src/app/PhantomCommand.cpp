@@ -9,11 +9,11 @@
 
 #include "ArgParser.h"
 #include "Command.h"
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 #include "DicomExportArgs.h"
-#include "io/DicomSeriesWriter.h"
-#include "io/SeriesFile.h"
-#include "io/VolumeFile.h"
+#include "io/dicom/DicomSeriesWriter.h"
+#include "io/volume/SeriesFile.h"
+#include "io/volume/VolumeFile.h"
 
 namespace cardio {
 namespace {

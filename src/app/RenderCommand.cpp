@@ -11,9 +11,9 @@
 #include "NanOption.h"
 #include "Command.h"
 #include "SizeOption.h"
-#include "io/ImageFile.h"
-#include "io/SeriesLoader.h"
-#include "core/StereoComposer.h"
+#include "io/export/ImageFile.h"
+#include "io/volume/SeriesLoader.h"
+#include "core/raycast/StereoComposer.h"
 #include "render/OffscreenRender.h"
 #include "io/PresetLibrary.h"
 

@@ -1,7 +1,7 @@
 // `cardio4d report INPUT --out F.html [--chamber lv|rv] [--seed x,y,z]`: a one-page HTML
-// summary of the study (io/StudyReport): identifiers, a 3D picture of the heart at end-diastole,
-// the ventricular function as `cardio4d function` measures it, its volume curve, and the
-// measurements of the study's workspace (src/app/ReportMeasurements).
+// summary of the study (io/export/StudyReport): identifiers, a 3D picture of the heart at
+// end-diastole, the ventricular function as `cardio4d function` measures it, its volume curve, and
+// the measurements of the study's workspace (src/app/ReportMeasurements).
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -21,11 +21,11 @@
 #include "SizeOption.h"
 #include "StudyName.h"
 #include "ViewHeadless.h"
-#include "io/DicomFolderScan.h"
-#include "io/ImageFile.h"
-#include "io/SeriesLoader.h"
-#include "io/StudyReport.h"
-#include "io/WorkspaceFile.h"
+#include "io/dicom/DicomFolderScan.h"
+#include "io/export/ImageFile.h"
+#include "io/volume/SeriesLoader.h"
+#include "io/export/StudyReport.h"
+#include "io/export/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 #include "render/SceneSnapshot.h"
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/Reslicer.h"
+#include "core/mpr/Reslicer.h"
 #include "core/TextFormat.h"
-#include "core/RoiStatistics.h"
+#include "core/analysis/RoiStatistics.h"
 
 namespace cardio {
 namespace {

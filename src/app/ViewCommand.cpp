@@ -14,14 +14,14 @@
 #include "ViewHeadless.h"
 #include "ecg/BeatDetector.h"
 #include "ecg/LiveGating.h"
-#include "io/OpenEcgSource.h"
-#include "io/SeriesLoader.h"
-#include "core/VoiStepPolicy.h"
-#include "io/WorkspaceFile.h"
+#include "io/ecg/OpenEcgSource.h"
+#include "io/volume/SeriesLoader.h"
+#include "core/raycast/VoiStepPolicy.h"
+#include "io/export/WorkspaceFile.h"
 #include "render/CardiacScene.h"
 #ifdef CARDIO4D_HAVE_GUI
 #include "ViewerWindow.h"
-#include "core/InputScript.h"
+#include "core/workspace/InputScript.h"
 #endif
 
 namespace cardio {

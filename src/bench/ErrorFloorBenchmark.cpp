@@ -14,7 +14,7 @@
 
 #include "core/ImageError.h"
 #include "io/PresetLibrary.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/OffscreenRender.h"
 
 namespace cardio {

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "bench/RaycastBenchmark.h"
-#include "core/RgbaImage.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/RgbaImage.h"
+#include "core/raycast/TransferFunction.h"
 #include "core/Volume.h"
 #include "render/CameraSetup.h"
 

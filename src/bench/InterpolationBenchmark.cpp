@@ -5,8 +5,8 @@
 
 #include "core/ImageError.h"
 #include "core/TemporalBlend.h"
-#include "io/ImageFile.h"
-#include "io/SeriesLoader.h"
+#include "io/export/ImageFile.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/OffscreenRender.h"
 #include "io/PresetLibrary.h"
 

@@ -14,10 +14,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/ResliceLattice.h"
-#include "core/Reslicer.h"
-#include "io/SeriesLoader.h"
-#include "io/VtkImageConversion.h"
+#include "core/mpr/ResliceLattice.h"
+#include "core/mpr/Reslicer.h"
+#include "io/volume/SeriesLoader.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/GpuReslicer.h"
 #include "render/OffscreenContext.h"
 #include "render/PhaseTextureSet.h"

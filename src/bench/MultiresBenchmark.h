@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/RaycastDefaults.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/RaycastDefaults.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "render/CameraSetup.h"
 
 namespace cardio {

@@ -8,7 +8,7 @@
 #include "bench/MatchedError.h"
 #include "core/ImageError.h"
 #include "core/Median.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/OffscreenRender.h"
 #include "io/PresetLibrary.h"
 

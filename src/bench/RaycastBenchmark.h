@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bench/BenchmarkRecord.h"
-#include "io/NanPolicy.h"
+#include "io/volume/NanPolicy.h"
 
 namespace cardio {
 

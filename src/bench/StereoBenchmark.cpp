@@ -6,10 +6,10 @@
 
 #include "core/ImageError.h"
 #include "core/Median.h"
-#include "core/StereoComposer.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/StereoComposer.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "io/PresetLibrary.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/OffscreenRender.h"
 
 namespace cardio {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/RgbaImage.h"
+#include "core/raycast/RgbaImage.h"
 
 namespace cardio {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/TransferFunction.h"
-#include "core/WindowLevel.h"
+#include "core/raycast/TransferFunction.h"
+#include "core/mpr/WindowLevel.h"
 
 namespace cardio {
 

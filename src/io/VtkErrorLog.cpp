@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-#include "io/HeaderText.h"
+#include "io/volume/HeaderText.h"
 
 namespace cardio {
 

@@ -9,7 +9,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "core/RayCamera.h"
+#include "core/raycast/RayCamera.h"
 #include "core/VolumeGeometry.h"
 
 class vtkCamera;

@@ -16,7 +16,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
 #include "render/VtkVolumeProperty.h"

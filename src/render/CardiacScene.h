@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/PhaseSeries.h"
-#include "core/VoiStepPolicy.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/VoiStepPolicy.h"
+#include "core/raycast/TransferFunction.h"
 #include "io/PresetLibrary.h"
 #include "render/CameraSetup.h"
 

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/BloodPoolSegmenter.h"
+#include "core/analysis/BloodPoolSegmenter.h"
 #include "core/VolumeGeometry.h"
 
 class vtkActor;

@@ -6,7 +6,7 @@ class vtkFramebufferPass;
 class vtkRenderWindow;
 class vtkRenderer;
 
-#include "core/RgbaImage.h"
+#include "core/raycast/RgbaImage.h"
 
 namespace cardio {
 

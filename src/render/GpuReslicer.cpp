@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/ResliceLattice.h"
+#include "core/mpr/ResliceLattice.h"
 #include "render/PhaseTextureSet.h"
 #include "render/ShaderLibrary.h"
 

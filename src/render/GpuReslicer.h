@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "core/ReslicePlane.h"
-#include "core/Reslicer.h"
-#include "core/SliceImage.h"
+#include "core/mpr/ReslicePlane.h"
+#include "core/mpr/Reslicer.h"
+#include "core/mpr/SliceImage.h"
 
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;

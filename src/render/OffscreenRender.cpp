@@ -19,9 +19,9 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
-#include "core/ExactRaycaster.h"
+#include "core/raycast/ExactRaycaster.h"
 #include "core/Median.h"
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/FloatTarget.h"
 #include "render/VtkVolumeProperty.h"
 #include "render/vtkCardiacRaycastMapper.h"
@@ -90,7 +90,8 @@ RenderResult renderReference(const Volume& volume, const TransferFunction& tf,
   return renderSoftware(volume, tf, request, RaycastSettings::reference(), table);
 }
 
-// The independent ground truth (core/ExactRaycaster): no step, no jitter, no early termination.
+// The independent ground truth (core/raycast/ExactRaycaster): no step, no jitter, no early
+// termination.
 RenderResult renderExact(const Volume& volume, const TransferFunction& tf,
                          const RenderRequest& request) {
   const ExactRaycaster raycaster(volume, tf);

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "core/PhaseSeries.h"
-#include "core/RaycastDefaults.h"
-#include "core/RgbaImage.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/RaycastDefaults.h"
+#include "core/raycast/RgbaImage.h"
+#include "core/raycast/TransferFunction.h"
 #include "core/Volume.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
 #include "render/StereoCamera.h"

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/PhasePrefetcher.h"
 #include "render/RaycastEmptySpace.h"
 #include "render/RaycastVolumeTexture.h"

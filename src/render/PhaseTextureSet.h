@@ -31,9 +31,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/EmptySpaceGrid.h"
+#include "core/raycast/EmptySpaceGrid.h"
 #include "core/PhaseSeries.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/TransferFunction.h"
 
 class vtkImageData;
 class vtkOpenGLRenderWindow;

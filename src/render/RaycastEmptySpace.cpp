@@ -7,7 +7,7 @@
 
 #include <stdexcept>
 
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 
 namespace cardio {
 

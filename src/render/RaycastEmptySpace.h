@@ -11,8 +11,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/EmptySpaceGrid.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/EmptySpaceGrid.h"
+#include "core/raycast/TransferFunction.h"
 
 class vtkImageData;
 class vtkOpenGLRenderWindow;

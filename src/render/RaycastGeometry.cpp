@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "core/RayCamera.h"
+#include "core/raycast/RayCamera.h"
 
 namespace cardio {
 

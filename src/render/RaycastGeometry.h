@@ -25,7 +25,7 @@ class RaycastGeometry {
   double smallestSpacing() const { return smallestSpacing_; }
   // Axis-aligned bounds of the box of voxel centres in data coordinates (without the prop).
   static void dataBounds(vtkImageData* image, double bounds[6]);
-  // The index box (core/RayCamera.h indexBox: [0, n-1], a one-voxel axis [-0.5, 0.5]).
+  // The index box (core/raycast/RayCamera.h indexBox: [0, n-1], a one-voxel axis [-0.5, 0.5]).
   void box(double low[3], double high[3]) const;
 
  private:

@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-#include "core/PreIntegrationTable.h"
+#include "core/raycast/PreIntegrationTable.h"
 
 namespace cardio {
 

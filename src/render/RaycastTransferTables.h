@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/RaycastDefaults.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/RaycastDefaults.h"
+#include "core/raycast/TransferFunction.h"
 
 class vtkOpenGLRenderWindow;
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/EmptySpaceGrid.h"
+#include "core/raycast/EmptySpaceGrid.h"
 #include "render/RaycastGeometry.h"
 #include "render/RaycastTransferTables.h"
 

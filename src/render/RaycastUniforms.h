@@ -5,8 +5,8 @@
 #include <array>
 #include <optional>
 
-#include "core/CroppingRegions.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/CroppingRegions.h"
+#include "core/raycast/VoiStepPolicy.h"
 
 class vtkPlaneCollection;
 class vtkRenderer;

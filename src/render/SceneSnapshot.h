@@ -6,7 +6,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "core/RgbaImage.h"
+#include "core/raycast/RgbaImage.h"
 
 class vtkRenderWindow;
 

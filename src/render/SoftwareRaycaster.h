@@ -10,15 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "core/CroppingRegions.h"
-#include "core/RaycastDefaults.h"
-#include "core/EmptySpaceGrid.h"
-#include "core/PreIntegrationTable.h"
-#include "core/RayCamera.h"
-#include "core/RgbaImage.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/CroppingRegions.h"
+#include "core/raycast/RaycastDefaults.h"
+#include "core/raycast/EmptySpaceGrid.h"
+#include "core/raycast/PreIntegrationTable.h"
+#include "core/raycast/RayCamera.h"
+#include "core/raycast/RgbaImage.h"
+#include "core/raycast/TransferFunction.h"
 #include "core/Volume.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/VoiStepPolicy.h"
 
 namespace cardio {
 
@@ -44,7 +44,7 @@ struct RaycastSettings {
   // coordinates, and the 27 region flags); none: no cropping. Each kept piece of a ray restarts
   // the sample schedule at its entry, like HWRC.
   std::optional<CroppingRegions> cropping;
-  // Dynamic multiresolution (paper 3.4, core/VoiStepPolicy): the VOI in world mm, n and the
+  // Dynamic multiresolution (paper 3.4, core/raycast/VoiStepPolicy): the VOI in world mm, n and the
   // context's adjustment; none: every small step. Composite only (MIP / MinIP sample every point).
   std::optional<VoiStepPolicy> multires;
   int threads = 0;  // 0: std::thread::hardware_concurrency()

@@ -1,5 +1,5 @@
 #pragma once
-// The stereo rig (core/StereoRig) applied to a vtkCamera, so every mapper renders each eye
+// The stereo rig (core/raycast/StereoRig) applied to a vtkCamera, so every mapper renders each eye
 // through the same camera path as a mono frame: the eye camera is the mono camera moved sideways
 // by the eye offset along its right vector (parallel view axes: position and focal point move
 // together, no toe-in) with the eye's asymmetric frustum as an explicit projection matrix
@@ -11,7 +11,7 @@
 // and the explicit aspect: so an eye image must have the aspect the rig was made for.
 #include <vtkSmartPointer.h>
 
-#include "core/StereoRig.h"
+#include "core/raycast/StereoRig.h"
 
 class vtkCamera;
 

@@ -5,7 +5,7 @@
 // opacity unit distance has the same meaning), linear interpolation, no shading.
 #include <vtkSmartPointer.h>
 
-#include "core/TransferFunction.h"
+#include "core/raycast/TransferFunction.h"
 
 class vtkVolumeProperty;
 

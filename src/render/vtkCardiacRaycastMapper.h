@@ -25,8 +25,8 @@
 #include <optional>
 #include <string>
 
-#include "core/RaycastDefaults.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/RaycastDefaults.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "render/vtkCardiacVolumeMapper.h"
 
 class vtkOpenGLRenderWindow;
@@ -74,8 +74,8 @@ class vtkCardiacRaycastMapper : public vtkCardiacVolumeMapper {
   // BlendMode: vtkVolumeMapper's COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND or
   // MINIMUM_INTENSITY_BLEND; other modes are refused with an error at render time.
 
-  // Dynamic multiresolution (paper 3.4, shaders/multiresolution.glsl, core/VoiStepPolicy): the
-  // VOI at the small step, the context at n small steps with the policy's adjustment; none (the
+  // Dynamic multiresolution (paper 3.4, shaders/multiresolution.glsl, core/raycast/VoiStepPolicy):
+  // the VOI at the small step, the context at n small steps with the policy's adjustment; none (the
   // default) samples every small step. Composite blending only. The VOI, n and the adjustment
   // are uniforms: changing them compiles and uploads nothing (turning it on or off selects the
   // MULTIRES variant, compiled once).

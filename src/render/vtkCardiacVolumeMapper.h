@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "core/CroppingRegions.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/CroppingRegions.h"
+#include "core/raycast/TransferFunction.h"
 
 class vtkOpenGLRenderWindow;
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
 

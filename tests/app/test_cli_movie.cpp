@@ -1,5 +1,5 @@
-// `cardio4d movie` end to end: the MP4 decodes (libavformat, io/MovieProbe) to the frames, size
-// and rate asked for; the PNG sequence matches still renders of the same scene at the same
+// `cardio4d movie` end to end: the MP4 decodes (libavformat, io/export/MovieProbe) to the frames,
+// size and rate asked for; the PNG sequence matches still renders of the same scene at the same
 // cardiac times and camera turns; Ctrl-C removes the partial file; bad options exit 2 with the
 // reason. Rendering needs an X display (ctest runs under xvfb-run).
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/ImageError.h"
-#include "io/ImageFile.h"
-#include "io/MovieProbe.h"
+#include "io/export/ImageFile.h"
+#include "io/export/MovieProbe.h"
 #include "support/TempDir.h"
 #include "support/CliRun.h"
 

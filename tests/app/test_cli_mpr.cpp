@@ -15,7 +15,7 @@
 #include <string>
 
 #include "core/Volume.h"
-#include "io/MetaImageFile.h"
+#include "io/volume/MetaImageFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
 

@@ -16,12 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/HeartPhantom.h"
-#include "core/Reslicer.h"
-#include "core/RoiStatistics.h"
-#include "core/Workspace.h"
-#include "io/ImageFile.h"
-#include "io/WorkspaceFile.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/mpr/Reslicer.h"
+#include "core/analysis/RoiStatistics.h"
+#include "core/workspace/Workspace.h"
+#include "io/export/ImageFile.h"
+#include "io/export/WorkspaceFile.h"
 #include "support/TempDir.h"
 #include "support/CliRun.h"
 

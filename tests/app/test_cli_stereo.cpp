@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "core/StereoComposer.h"
-#include "io/ImageFile.h"
+#include "core/raycast/StereoComposer.h"
+#include "io/export/ImageFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
 

@@ -1,6 +1,6 @@
 // The viewer's export panel driven through `view --script` (Xvfb): clicks on the panel's
-// controls export an MP4 of the 3D view, which decodes (io/MovieProbe) to the frames, size and
-// rate the panel's settings give, each frame the picture `cardio4d movie` renders for that
+// controls export an MP4 of the 3D view, which decodes (io/export/MovieProbe) to the frames, size
+// and rate the panel's settings give, each frame the picture `cardio4d movie` renders for that
 // frame's cardiac time. The clicks are at the panel's controls on a 1000 x 800 window with the
 // 2x2 layout: the "export" panel opens collapsed 152 px below the 3D view's top-left corner
 // (gui/ViewerWindow), below the other five; its arrow, then its rows (ImGui's default font) at
@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "core/ImageError.h"
-#include "io/ImageFile.h"
-#include "io/MovieProbe.h"
+#include "io/export/ImageFile.h"
+#include "io/export/MovieProbe.h"
 #include "support/CliRun.h"
 
 namespace cardio {

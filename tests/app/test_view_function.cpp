@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "io/TransferFunctionFile.h"
+#include "io/export/TransferFunctionFile.h"
 #include "support/CliRun.h"
 
 namespace cardio {

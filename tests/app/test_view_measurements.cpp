@@ -12,10 +12,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/HeartPhantom.h"
-#include "core/Reslicer.h"
-#include "core/RoiStatistics.h"
-#include "io/WorkspaceFile.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/mpr/Reslicer.h"
+#include "core/analysis/RoiStatistics.h"
+#include "io/export/WorkspaceFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
 
@@ -40,7 +40,7 @@ void write(const fs::path& file, const std::string& text) {
 
 // World position of window pixel (sx, sy) in view `v` of a --state-json dump: the view's image
 // spans its rectangle, pixel centres at (i + 0.5) / width of it, row 0 at the bottom
-// (core/ReslicePlane.h), independent of MprView's code.
+// (core/mpr/ReslicePlane.h), independent of MprView's code.
 Vec3 worldAt(const nlohmann::json& v, double sx, double sy) {
   const auto rect = v["rect"].get<std::vector<double>>();
   const auto& p = v["plane"];

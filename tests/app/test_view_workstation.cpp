@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/WindowLevel.h"
+#include "core/mpr/WindowLevel.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
 

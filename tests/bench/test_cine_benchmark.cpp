@@ -16,8 +16,8 @@
 #include <vtkVolumeProperty.h>
 
 #include "core/PhaseSeries.h"
-#include "io/SeriesLoader.h"
-#include "io/VtkImageConversion.h"
+#include "io/volume/SeriesLoader.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/CameraSetup.h"
 #include "bench/CineBenchmark.h"
 #include "render/SharedXDisplay.h"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 #include "bench/InterpolationBenchmark.h"
 #include "support/TempDir.h"
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/MultiresBenchmark.h"
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/BloodPoolSegmenter.h"
-#include "core/PhantomVoxeliser.h"
+#include "core/analysis/BloodPoolSegmenter.h"
+#include "core/phantom/PhantomVoxeliser.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/ChamberOutline.h"
+#include "core/analysis/ChamberOutline.h"
 
 namespace cardio {
 namespace {

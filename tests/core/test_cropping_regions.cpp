@@ -1,12 +1,12 @@
-// VTK's 27 cropping regions as plain geometry (core/CroppingRegions): the region numbering of
-// vtkVolumeMapper::SetCroppingRegionFlags, VTK's presets, and the kept pieces of a ray, against
+// VTK's 27 cropping regions as plain geometry (core/raycast/CroppingRegions): the region numbering
+// of vtkVolumeMapper::SetCroppingRegionFlags, VTK's presets, and the kept pieces of a ray, against
 // hand-computed intervals.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "core/CroppingRegions.h"
+#include "core/raycast/CroppingRegions.h"
 
 namespace cardio {
 namespace {

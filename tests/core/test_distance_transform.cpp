@@ -6,8 +6,8 @@
 #include <limits>
 #include <random>
 
-#include "core/DistanceTransform.h"
-#include "core/PeriodicFit.h"
+#include "core/analysis/DistanceTransform.h"
+#include "core/analysis/PeriodicFit.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "core/EmptySpaceGrid.h"
+#include "core/raycast/EmptySpaceGrid.h"
 
 using namespace cardio;
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/ExactRaycaster.h"
+#include "core/raycast/ExactRaycaster.h"
 #include "support/ShippedPreset.h"
 
 using namespace cardio;

@@ -5,9 +5,9 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "core/ChamberSeedFinder.h"
-#include "core/HeartPhantom.h"
-#include "core/VentricularFunction.h"
+#include "core/analysis/ChamberSeedFinder.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/analysis/VentricularFunction.h"
 
 namespace cardio {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/HuHistogram.h"
+#include "core/analysis/HuHistogram.h"
 
 namespace cardio {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/InputScript.h"
+#include "core/workspace/InputScript.h"
 
 namespace cardio {
 namespace {

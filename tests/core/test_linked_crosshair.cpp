@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/LinkedCrosshair.h"
+#include "core/mpr/LinkedCrosshair.h"
 
 namespace cardio {
 namespace {

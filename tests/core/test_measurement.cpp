@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/HeartPhantom.h"
-#include "core/Measurement.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/workspace/Measurement.h"
 
 namespace cardio {
 namespace {

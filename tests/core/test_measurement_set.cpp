@@ -2,7 +2,7 @@
 // back to exactly the states it passed through.
 #include <gtest/gtest.h>
 
-#include "core/MeasurementSet.h"
+#include "core/workspace/MeasurementSet.h"
 
 namespace cardio {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/OrientationLabels.h"
+#include "core/mpr/OrientationLabels.h"
 
 namespace cardio {
 namespace {

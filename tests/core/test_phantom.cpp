@@ -4,7 +4,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 
 using namespace cardio;
 

@@ -3,7 +3,7 @@
 // they were.
 #include <gtest/gtest.h>
 
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 
 namespace cardio {
 namespace {

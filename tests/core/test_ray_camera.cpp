@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/RayCamera.h"
+#include "core/raycast/RayCamera.h"
 
 using namespace cardio;
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/RenderScaleControl.h"
+#include "core/raycast/RenderScaleControl.h"
 
 using namespace cardio;
 

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "core/PhaseSeries.h"
-#include "core/ResliceLattice.h"
-#include "core/ReslicePlane.h"
-#include "core/Reslicer.h"
+#include "core/mpr/ResliceLattice.h"
+#include "core/mpr/ReslicePlane.h"
+#include "core/mpr/Reslicer.h"
 #include "core/TemporalBlend.h"
 #include "core/Volume.h"
 

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <random>
 
-#include "core/HeartPhantom.h"
-#include "core/Reslicer.h"
-#include "core/RoiStatistics.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/mpr/Reslicer.h"
+#include "core/analysis/RoiStatistics.h"
 
 namespace cardio {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/StereoComposer.h"
+#include "core/raycast/StereoComposer.h"
 
 using namespace cardio;
 

@@ -4,7 +4,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/StereoRig.h"
+#include "core/raycast/StereoRig.h"
 
 using namespace cardio;
 

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 #include "core/TemporalBlend.h"
 
 namespace cardio {

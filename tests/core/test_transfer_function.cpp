@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/PreIntegrationTable.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/PreIntegrationTable.h"
+#include "core/raycast/TransferFunction.h"
 #include "support/ShippedPreset.h"
 
 using namespace cardio;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/TransferFunctionEdit.h"
+#include "core/raycast/TransferFunctionEdit.h"
 
 namespace cardio {
 namespace {

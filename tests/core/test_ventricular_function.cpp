@@ -8,9 +8,9 @@
 
 #include <algorithm>
 
-#include "core/ChamberSeedFinder.h"
-#include "core/HeartPhantom.h"
-#include "core/VentricularFunction.h"
+#include "core/analysis/ChamberSeedFinder.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/analysis/VentricularFunction.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/VoiBox.h"
+#include "core/raycast/VoiBox.h"
 
 using namespace cardio;
 

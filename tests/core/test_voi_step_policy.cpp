@@ -1,5 +1,5 @@
-// The dynamic multiresolution rule (core/VoiStepPolicy, paper 3.4): sample schedules along a ray
-// against hand-computed ones, the context adjustments' length factors, the VOI span against a
+// The dynamic multiresolution rule (core/raycast/VoiStepPolicy, paper 3.4): sample schedules along
+// a ray against hand-computed ones, the context adjustments' length factors, the VOI span against a
 // point-by-point box test, the fraction presets and the errors on bad input.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/VoiStepPolicy.h"
 
 namespace cardio {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "core/Workspace.h"
+#include "core/workspace/Workspace.h"
 
 namespace cardio {
 namespace {

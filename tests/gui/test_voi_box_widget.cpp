@@ -12,8 +12,8 @@
 #include <memory>
 
 #include "VoiBoxWidget.h"
-#include "core/VoiStepPolicy.h"
-#include "io/SeriesLoader.h"
+#include "core/raycast/VoiStepPolicy.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/CardiacScene.h"
 
 using namespace cardio;

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/DicomSeriesReader.h"
-#include "io/DicomSeriesWriter.h"
-#include "io/SeriesLoader.h"
+#include "io/dicom/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesWriter.h"
+#include "io/volume/SeriesLoader.h"
 #include "support/DicomTestSeries.h"
 #include "support/TempDir.h"
 

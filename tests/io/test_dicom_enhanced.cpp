@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "io/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesReader.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -8,8 +8,8 @@
 #include <iostream>
 #include <random>
 
-#include "io/DicomSeriesReader.h"
-#include "io/DicomSeriesWriter.h"
+#include "io/dicom/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesWriter.h"
 #include "support/DicomTestSeries.h"
 #include "support/TempDir.h"
 

@@ -2,7 +2,7 @@
 // conversion to percent of R-R, and the R-R interval's sources.
 #include <gtest/gtest.h>
 
-#include "io/DicomPhaseKey.h"
+#include "io/dicom/DicomPhaseKey.h"
 
 namespace cardio {
 namespace {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <numeric>
 
-#include "io/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesReader.h"
 
 namespace cardio {
 namespace {

@@ -10,9 +10,9 @@
 #include <thread>
 #include <tuple>
 
-#include "io/DicomFolderScan.h"
-#include "io/DicomSeriesReader.h"
-#include "io/DicomSeriesWriter.h"
+#include "io/dicom/DicomFolderScan.h"
+#include "io/dicom/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesWriter.h"
 #include "support/DicomTestSeries.h"
 #include "support/TempDir.h"
 

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/DicomFolderScan.h"
-#include "io/DicomSecondaryCapture.h"
-#include "io/DicomSeriesReader.h"
-#include "io/DicomSeriesWriter.h"
+#include "io/dicom/DicomFolderScan.h"
+#include "io/dicom/DicomSecondaryCapture.h"
+#include "io/dicom/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesWriter.h"
 #include "support/DicomTestSeries.h"
 #include "support/TempDir.h"
 

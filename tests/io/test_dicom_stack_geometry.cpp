@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "io/DicomStackGeometry.h"
+#include "io/dicom/DicomStackGeometry.h"
 
 namespace cardio {
 namespace {

@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "ecg/SyntheticEcg.h"
-#include "io/EcgFile.h"
+#include "io/ecg/EcgFile.h"
 
 using namespace cardio;
 namespace fs = std::filesystem;

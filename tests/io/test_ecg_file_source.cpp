@@ -7,8 +7,8 @@
 #include <string>
 
 #include "ecg/SyntheticEcg.h"
-#include "io/EcgFile.h"
-#include "io/OpenEcgSource.h"
+#include "io/ecg/EcgFile.h"
+#include "io/ecg/OpenEcgSource.h"
 #include "support/SourceWatch.h"
 #include "support/TempDir.h"
 

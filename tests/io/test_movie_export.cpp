@@ -10,11 +10,11 @@
 
 #include "core/ImageError.h"
 #include "io/Base64.h"
-#include "io/ImageFile.h"
-#include "io/MovieExport.h"
-#include "io/MovieProbe.h"
-#include "io/MovieWriter.h"
-#include "io/PngSequenceWriter.h"
+#include "io/export/ImageFile.h"
+#include "io/export/MovieExport.h"
+#include "io/export/MovieProbe.h"
+#include "io/export/MovieWriter.h"
+#include "io/export/PngSequenceWriter.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "io/SeriesLoader.h"
-#include "io/VolumeFile.h"
+#include "io/volume/SeriesLoader.h"
+#include "io/volume/VolumeFile.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/VolumeFile.h"
+#include "io/volume/VolumeFile.h"
 #include "support/TempDir.h"
 
 namespace cardio {

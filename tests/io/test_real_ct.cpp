@@ -6,8 +6,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "io/SeriesLoader.h"
-#include "io/VolumeFile.h"
+#include "io/volume/SeriesLoader.h"
+#include "io/volume/VolumeFile.h"
 
 namespace cardio {
 namespace {

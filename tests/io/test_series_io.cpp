@@ -13,9 +13,9 @@
 #include <unistd.h>
 
 #include "support/TempDir.h"
-#include "io/SeriesFile.h"
-#include "io/SeriesLoader.h"
-#include "io/VolumeFile.h"
+#include "io/volume/SeriesFile.h"
+#include "io/volume/SeriesLoader.h"
+#include "io/volume/VolumeFile.h"
 
 namespace cardio {
 namespace {

@@ -7,9 +7,9 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/TransferFunctionEdit.h"
+#include "core/raycast/TransferFunctionEdit.h"
 #include "io/PresetLibrary.h"
-#include "io/TransferFunctionFile.h"
+#include "io/export/TransferFunctionFile.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 #include "support/TempDir.h"
-#include "io/VolumeFile.h"
+#include "io/volume/VolumeFile.h"
 
 namespace cardio {
 namespace {

@@ -7,8 +7,8 @@
 #include <chrono>
 #include <fstream>
 
-#include "io/WorkspaceAutosave.h"
-#include "io/WorkspaceFile.h"
+#include "io/export/WorkspaceAutosave.h"
+#include "io/export/WorkspaceFile.h"
 #include "support/TempDir.h"
 
 namespace cardio {

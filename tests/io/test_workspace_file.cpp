@@ -11,7 +11,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "io/WorkspaceFile.h"
+#include "io/export/WorkspaceFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
 

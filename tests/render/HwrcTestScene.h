@@ -30,11 +30,11 @@
 #include <cmath>
 #include <random>
 
-#include "core/CroppingRegions.h"
+#include "core/raycast/CroppingRegions.h"
 #include "core/ImageError.h"
-#include "core/TransferFunction.h"
+#include "core/raycast/TransferFunction.h"
 #include "core/Volume.h"
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
 #include "render/VtkVolumeProperty.h"

@@ -13,9 +13,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "core/ChamberSeedFinder.h"
-#include "core/HeartPhantom.h"
-#include "core/VentricularFunction.h"
+#include "core/analysis/ChamberSeedFinder.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/analysis/VentricularFunction.h"
 #include "render/ChamberSurface.h"
 
 namespace cardio {

@@ -1,15 +1,15 @@
 // The converged reference (SOFTRC in double at 1/16 voxel) against EXACT, the ground truth that
-// shares none of its code (core/ExactRaycaster), through OffscreenRender's mapper table, on a
-// small phantom (96^3 at 100 x 100 so each render takes a fraction of a second; the default
-// 192^3 phantom and the head CT at 400 x 400 are measured in docs/BENCHMARKS.md). Issue 8
-// requires RMSE <= 0.1/255 over the footprint.
+// shares none of its code (core/raycast/ExactRaycaster), through OffscreenRender's mapper table, on
+// a small phantom (96^3 at 100 x 100 so each render takes a fraction of a second; the default 192^3
+// phantom and the head CT at 400 x 400 are measured in docs/BENCHMARKS.md). Issue 8 requires RMSE
+// <= 0.1/255 over the footprint.
 #include <gtest/gtest.h>
 
 #include <vtkCamera.h>
 
 #include "core/ImageError.h"
 #include "io/PresetLibrary.h"
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
 

@@ -22,8 +22,8 @@
 #include <random>
 
 #include "core/PhaseSeries.h"
-#include "core/ResliceLattice.h"
-#include "core/Reslicer.h"
+#include "core/mpr/ResliceLattice.h"
+#include "core/mpr/Reslicer.h"
 #include "render/GpuReslicer.h"
 #include "render/PhaseTextureSet.h"
 #include "render/SharedXDisplay.h"

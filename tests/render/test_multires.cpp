@@ -16,11 +16,11 @@
 #include <cmath>
 #include <iostream>
 
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 #include "core/ImageError.h"
-#include "core/VoiStepPolicy.h"
+#include "core/raycast/VoiStepPolicy.h"
 #include "io/PresetLibrary.h"
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
 #include "render/SharedXDisplay.h"

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "io/SeriesLoader.h"
+#include "io/volume/SeriesLoader.h"
 #include "support/TempDir.h"
 
 namespace cardio {

@@ -9,7 +9,7 @@
 #include <vtkCamera.h>
 #include <vtkNew.h>
 
-#include "core/CroppingRegions.h"
+#include "core/raycast/CroppingRegions.h"
 #include "core/ImageError.h"
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"

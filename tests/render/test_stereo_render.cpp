@@ -8,7 +8,7 @@
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
 
-#include "core/StereoRig.h"
+#include "core/raycast/StereoRig.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"
 #include "render/StereoCamera.h"

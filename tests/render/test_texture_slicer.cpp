@@ -20,12 +20,12 @@
 #include <cmath>
 #include <iostream>
 
-#include "core/CroppingRegions.h"
+#include "core/raycast/CroppingRegions.h"
 #include "core/ImageError.h"
-#include "core/HeartPhantom.h"
-#include "core/TransferFunction.h"
+#include "core/phantom/HeartPhantom.h"
+#include "core/raycast/TransferFunction.h"
 #include "core/Volume.h"
-#include "io/VtkImageConversion.h"
+#include "io/volume/VtkImageConversion.h"
 #include "render/FloatTarget.h"
 #include "render/CameraSetup.h"
 #include "render/OffscreenRender.h"

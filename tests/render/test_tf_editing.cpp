@@ -18,13 +18,13 @@
 #include <chrono>
 #include <iostream>
 
-#include "core/ChamberSeedFinder.h"
-#include "core/HeartPhantom.h"
+#include "core/analysis/ChamberSeedFinder.h"
+#include "core/phantom/HeartPhantom.h"
 #include "core/Median.h"
-#include "core/PreIntegrationTable.h"
-#include "core/RaycastDefaults.h"
-#include "core/TransferFunctionEdit.h"
-#include "core/VentricularFunction.h"
+#include "core/raycast/PreIntegrationTable.h"
+#include "core/raycast/RaycastDefaults.h"
+#include "core/raycast/TransferFunctionEdit.h"
+#include "core/analysis/VentricularFunction.h"
 #include "render/CardiacScene.h"
 #include "render/ChamberSurface.h"
 #include "render/SharedXDisplay.h"

@@ -16,7 +16,7 @@
 #include <vtkVolumeProperty.h>
 
 #include "core/ImageError.h"
-#include "io/ImageFile.h"
+#include "io/export/ImageFile.h"
 #include "render/OffscreenRender.h"
 #include "render/VtkVolumeProperty.h"
 #include "io/PresetLibrary.h"

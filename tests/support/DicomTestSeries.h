@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/HeartPhantom.h"
+#include "core/phantom/HeartPhantom.h"
 #include "core/PhaseSeries.h"
 
 namespace cardio {

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/TransferFunction.h"
+#include "core/raycast/TransferFunction.h"
 
 namespace cardio {
 

@@ -1,0 +1,53 @@
+#pragma once
+// Opens a scanner's DICOM export as a 4D series: scans the folder (DicomFolderScan), groups the
+// image planes into one study's stack across series (same study, FrameOfReferenceUID,
+// orientation, pixel spacing, matrix, kernel and slice thickness: phases often come one series
+// each), splits it into phases (DicomPhaseKey), builds each phase's grid (DicomStackGeometry)
+// and decodes it to int16 HU (DicomPixelReader). Phases must agree in slice count and geometry;
+// a closed loop's 100 % phase repeating 0 % is dropped. Errors are std::invalid_argument naming
+// the folder, files and what is wrong.
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/PhaseSeries.h"
+#include "io/dicom/DicomFolderScan.h"
+
+namespace cardio {
+
+struct DicomImportOptions {
+  std::string seriesUid;      // when set: the stack holding this series, else the largest stack
+  bool resampleGaps = false;  // uneven slice spacing resampled (with a warning), not refused
+  bool rectifyTilt = false;   // gantry-tilted stacks rectified (with a warning), not refused
+  DicomProgress progress;     // headers, then pixels phase by phase
+};
+
+struct DicomPhaseReport {
+  double rrPercent = 0.0;
+  std::size_t slices = 0;
+  std::vector<std::string> seriesUids;
+  std::string firstFile;
+};
+
+struct DicomImport {
+  PhaseSeries series;
+  std::string key;  // the phase key used
+  std::string studyUid, frameOfReferenceUid, transferSyntaxUid;
+  std::vector<DicomPhaseReport> phases;
+  std::vector<std::string> warnings;
+  std::size_t files = 0, nonDicomFiles = 0, nonImageDicomFiles = 0, unreadableFiles = 0;
+  std::size_t stacksFound = 0;  // candidate stacks (studies, localizers, reconstructions)
+};
+
+// A folder or file holding no DICOM image at all (message says what it holds instead).
+struct DicomNoImageError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+class DicomSeriesReader {
+ public:
+  static DicomImport read(const std::string& path, const DicomImportOptions& options = {});
+};
+
+}  // namespace cardio

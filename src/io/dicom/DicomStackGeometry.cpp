@@ -1,0 +1,173 @@
+#include "io/dicom/DicomStackGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace cardio {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDirectionTolerance = 1e-4;  // direction cosines agree to this
+constexpr double kPositionTolerance = 1e-3;   // mm: two slices closer than this coincide
+constexpr double kSpacingTolerance = 1e-2;    // relative: gaps and uneven spacing
+constexpr double kTiltToleranceDeg = 0.01;
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+std::string text(const Vec3& v) {
+  std::ostringstream s;
+  s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return s.str();
+}
+
+bool close(const Vec3& a, const Vec3& b) { return norm(minus(a, b)) < kDirectionTolerance; }
+
+void checkPlanes(const std::vector<const DicomSlice*>& slices, const std::string& what) {
+  const DicomSlice& first = *slices.front();
+  for (const DicomSlice* s : slices) {
+    if (!s->hasPlane)
+      throw std::invalid_argument(s->name() +
+                                  ": no ImagePositionPatient/ImageOrientationPatient, "
+                                  "so it cannot be placed in a volume");
+    auto differ = [&](const std::string& what2) {
+      return std::invalid_argument(what + ": " + what2 + " differs between " + first.name() +
+                                   " and " + s->name());
+    };
+    if (!close(s->rowDirection, first.rowDirection) ||
+        !close(s->columnDirection, first.columnDirection))
+      throw differ("ImageOrientationPatient " + text(first.rowDirection) +
+                   text(first.columnDirection) + " vs " + text(s->rowDirection) +
+                   text(s->columnDirection) + ",");
+    if (s->rows != first.rows || s->columns != first.columns)
+      throw differ("the matrix (Rows/Columns)");
+    if (std::abs(s->rowSpacing - first.rowSpacing) > 1e-4 ||
+        std::abs(s->columnSpacing - first.columnSpacing) > 1e-4)
+      throw differ("PixelSpacing");
+  }
+}
+
+double medianStep(const std::vector<double>& d) {
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < d.size(); ++i) steps.push_back(d[i] - d[i - 1]);
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+// Empty when the spacing is even; else what is uneven, for the refusal or the warning.
+std::string checkSpacing(const std::vector<const DicomSlice*>& s, const std::vector<double>& d,
+                         double step, const std::string& what) {
+  std::ostringstream m;
+  for (std::size_t i = 1; i < d.size(); ++i) {
+    if (d[i] - d[i - 1] < kPositionTolerance)
+      throw std::invalid_argument(what + ": " + s[i - 1]->name() + " and " + s[i]->name() +
+                                  " are both at position " + text(s[i]->position) +
+                                  " (duplicate slice)");
+    if (std::abs(d[i] - d[i - 1] - step) > kSpacingTolerance * step && m.tellp() == 0)
+      m << what << ": uneven slice spacing, " << d[i] - d[i - 1] << " mm between "
+        << s[i - 1]->name() << " at " << d[i - 1] << " mm and " << s[i]->name() << " at " << d[i]
+        << " mm along the normal (elsewhere " << step << " mm): a missing slice or a gap";
+  }
+  return m.str();
+}
+
+// The stack must advance along the normal: a sideways drift is a tilted gantry. Returns the
+// tilt in degrees (0 when within tolerance); refuses it unless `rectify`.
+double checkTilt(const std::vector<const DicomSlice*>& s, const Vec3& normal,
+                 const std::string& what, bool rectify) {
+  const Vec3 advance = minus(s.back()->position, s.front()->position);
+  const double along = dot(advance, normal);
+  const Vec3 sideways = minus(advance, {along * normal[0], along * normal[1], along * normal[2]});
+  const double angle = std::atan2(norm(sideways), std::abs(along)) * 180.0 / kPi;
+  if (angle <= kTiltToleranceDeg) return 0.0;
+  std::ostringstream m;
+  m << what << ": gantry tilt of " << angle << " degrees (slices " << s.front()->name() << " to "
+    << s.back()->name() << " advance off their normal)";
+  if (!rectify)
+    throw std::invalid_argument(m.str() + " (cardio4d import --rectify-tilt resamples it)");
+  return angle;
+}
+
+DicomStack unplaced(const DicomSlice& s) {
+  DicomStack stack;
+  stack.slices = {&s};
+  stack.geometry.dimensions = {s.columns, s.rows, 1};
+  stack.geometry.spacing = {s.columnSpacing, s.rowSpacing,
+                            s.sliceThickness > 0 ? s.sliceThickness : 1.0};
+  stack.geometry.validate(s.name());
+  stack.warning = s.name() +
+                  ": no ImagePositionPatient/ImageOrientationPatient; placed at the "
+                  "origin with axes along LPS";
+  return stack;
+}
+
+}  // namespace
+
+DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices, const std::string& what,
+                                     bool resampleGaps, bool rectifyTilt) {
+  if (slices.empty()) throw std::invalid_argument(what + ": no slice");
+  if (slices.size() == 1 && !slices.front()->hasPlane) return unplaced(*slices.front());
+  checkPlanes(slices, what);
+  const DicomSlice& first = *slices.front();
+  Vec3 normal = cross(first.rowDirection, first.columnDirection);
+  const double length = norm(normal);
+  if (length < 0.5)
+    throw std::invalid_argument(first.name() +
+                                ": ImageOrientationPatient rows and columns are "
+                                "not perpendicular");
+  for (double& c : normal) c /= length;
+  std::stable_sort(slices.begin(), slices.end(), [&](const DicomSlice* a, const DicomSlice* b) {
+    return dot(a->position, normal) < dot(b->position, normal);
+  });
+  std::vector<double> d;
+  for (const DicomSlice* s : slices) d.push_back(dot(s->position, normal));
+
+  DicomStack stack;
+  VolumeGeometry& g = stack.geometry;
+  g.dimensions = {first.columns, first.rows, static_cast<int>(slices.size())};
+  double step = first.sliceThickness > 0 ? first.sliceThickness : 1.0;
+  if (slices.size() > 1) {
+    step = medianStep(d);
+    const std::string uneven = checkSpacing(slices, d, step, what);
+    stack.tiltDegrees = checkTilt(slices, normal, what, rectifyTilt);
+    if (stack.tiltDegrees > 0 && !uneven.empty())
+      throw std::invalid_argument(uneven + ", and the gantry is tilted: not resampled");
+    if (stack.tiltDegrees > 0) {
+      const Vec3 advance = minus(slices.back()->position, slices.front()->position);
+      for (int i = 0; i < 3; ++i) stack.stackAxis[i] = advance[i] / (d.back() - d.front());
+      std::ostringstream w;
+      w << what << ": gantry tilt of " << stack.tiltDegrees
+        << " degrees, resampled onto a grid along the slice normal (vtkDICOMCTRectifier)";
+      stack.warning = w.str();
+    }
+    if (!uneven.empty() && !resampleGaps)
+      throw std::invalid_argument(
+          uneven + " (cardio4d import --resample-gaps resamples it to the median spacing)");
+    if (!uneven.empty()) {
+      // Planes at the median step from the first to the last position.
+      g.dimensions[2] = static_cast<int>(std::lround((d.back() - d.front()) / step)) + 1;
+      for (double p : d) stack.sourceOffsets.push_back(p - d.front());
+      std::ostringstream w;
+      w << uneven << "; resampled to " << g.dimensions[2] << " slices " << step << " mm apart";
+      stack.warning = w.str();
+    }
+  }
+  g.spacing = {first.columnSpacing, first.rowSpacing, step};
+  g.origin = slices.front()->position;
+  for (int r = 0; r < 3; ++r) {
+    g.direction[r][0] = first.rowDirection[r];
+    g.direction[r][1] = first.columnDirection[r];
+    g.direction[r][2] = normal[r];
+  }
+  g.validate(what);
+  stack.slices = std::move(slices);
+  return stack;
+}
+
+}  // namespace cardio
