@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "MprView.h"
+#include "core/Vec3.h"
 
 namespace cardio {
 namespace {
@@ -16,10 +17,6 @@ constexpr unsigned kSelectedColour = IM_COL32(0, 230, 255, 255);
 constexpr unsigned kPendingColour = IM_COL32(120, 255, 120, 255);
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 float screenDistance(ImVec2 a, ImVec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 }  // namespace

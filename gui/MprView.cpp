@@ -10,17 +10,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/Vec3.h"
 #include "core/mpr/OrientationLabels.h"
 #include "core/mpr/Reslicer.h"
 
 namespace cardio {
 
 namespace {
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 std::string planeKey(const ReslicePlane& p) {
   std::ostringstream key;

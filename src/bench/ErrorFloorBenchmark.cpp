@@ -13,6 +13,7 @@
 #include <vtkNew.h>
 
 #include "core/ImageError.h"
+#include "core/Vec3.h"
 #include "io/PresetLibrary.h"
 #include "io/volume/SeriesLoader.h"
 #include "render/OffscreenRender.h"
@@ -26,16 +27,6 @@ constexpr double kPi = 3.14159265358979323846;
 // vtkFixedPointVolumeRayCastMapper once its 15-bit remaining opacity drops below 0xff.
 constexpr double kVtkGpuEarlyTermination = 1.0 - 1.0 / 255.0;
 constexpr double kVtkCpuEarlyTermination = 1.0 - 255.0 / 32767.0;
-
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalized(const Vec3& a) {
-  const double n = std::sqrt(dot(a, a));
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
 
 // The camera's own frame: eye, unit view direction, right and up (right = view x view-up).
 struct CameraFrame {

@@ -5,9 +5,10 @@
 #include <cstddef>
 #include <string>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 
-using Vec3 = std::array<double, 3>;
 using Mat3 = std::array<std::array<double, 3>, 3>;  // row-major: m[row][col]
 
 Mat3 identityMatrix();

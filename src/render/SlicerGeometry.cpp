@@ -5,17 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 
 namespace {
 
 using Point = SlicerGeometry::Point;
-
-double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Point minus(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Point cross(const Point& a, const Point& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 // The box's 12 edges as corner pairs (corners differ in one bit).
 constexpr std::array<std::array<int, 2>, 12> kEdges{{{0, 1},
@@ -44,7 +40,7 @@ SlicerGeometry::SlicerGeometry(const std::array<Point, 8>& corners, const Point&
   double nearest = std::numeric_limits<double>::max();
   double farthest = std::numeric_limits<double>::lowest();
   for (const Point& c : corners) {
-    const double s = dot(minus(c, eye), view_);
+    const double s = dot(sub(c, eye), view_);
     nearest = std::min(nearest, s);
     farthest = std::max(farthest, s);
   }
@@ -67,7 +63,7 @@ std::vector<float> SlicerGeometry::boxFaces(const std::array<Point, 8>& corners)
 void SlicerGeometry::addPlane(const std::array<Point, 8>& corners, const Point& eye,
                               double distance) {
   std::array<double, 8> f;
-  for (int c = 0; c < 8; ++c) f[c] = dot(minus(corners[c], eye), view_) - distance;
+  for (int c = 0; c < 8; ++c) f[c] = dot(sub(corners[c], eye), view_) - distance;
   std::vector<Point> polygon;
   for (const auto& [a, b] : kEdges) {
     if ((f[a] < 0) == (f[b] < 0)) continue;
@@ -81,10 +77,10 @@ void SlicerGeometry::addPlane(const std::array<Point, 8>& corners, const Point& 
   Point centre{0, 0, 0};
   for (const Point& p : polygon)
     for (int a = 0; a < 3; ++a) centre[a] += p[a] / polygon.size();
-  const Point u = minus(polygon[0], centre);
+  const Point u = sub(polygon[0], centre);
   const Point v = cross(view_, u);
   auto angle = [&](const Point& p) {
-    const Point d = minus(p, centre);
+    const Point d = sub(p, centre);
     return std::atan2(dot(d, v), dot(d, u));
   };
   std::sort(polygon.begin(), polygon.end(),

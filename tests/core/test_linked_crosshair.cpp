@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/Vec3.h"
 #include "core/mpr/LinkedCrosshair.h"
 
 namespace cardio {
@@ -14,9 +15,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 const char* const kViews[] = {"axial", "coronal", "sagittal"};
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
 void expectNear(const Vec3& a, const Vec3& b, double tol = 1e-12) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tol) << "component " << i;
@@ -42,7 +40,7 @@ TEST(LinkedCrosshair, AClickMovesEveryPlaneThroughThePoint) {
   c.moveTo(p);
   for (const char* v : kViews) {
     const ReslicePlane plane = c.plane(v, {5, 5, 5}, 1, 32, 32);
-    EXPECT_NEAR(dot(minus(p, plane.centre()), plane.normal()), 0, 1e-12) << v;
+    EXPECT_NEAR(dot(sub(p, plane.centre()), plane.normal()), 0, 1e-12) << v;
   }
   expectNear(c.crosshair(), p);
 }
@@ -62,7 +60,7 @@ TEST(LinkedCrosshair, RotatingTheAxialLinesBy30DegreesTurnsTheOtherNormalsAboutS
   // The three stay orthogonal and pass through the crosshair.
   for (const char* a : kViews) {
     const ReslicePlane pa = c.plane(a, {0, 0, 0}, 1, 16, 16);
-    EXPECT_NEAR(dot(minus(c.crosshair(), pa.centre()), pa.normal()), 0, 1e-12) << a;
+    EXPECT_NEAR(dot(sub(c.crosshair(), pa.centre()), pa.normal()), 0, 1e-12) << a;
     for (const char* b : kViews)
       if (std::string(a) < b) {
         EXPECT_NEAR(dot(c.normal(a), c.normal(b)), 0, 1e-12) << a << b;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/FloodFill.h"
 #include "core/analysis/DistanceTransform.h"
 
 namespace cardio {
@@ -66,26 +67,16 @@ std::vector<std::uint8_t> growRegion(const Volume& v, const std::array<int, 3>& 
                                      double threshold, Crop& crop) {
   const auto& d = v.dimensions();
   std::vector<std::uint8_t> visited(v.voxelCount(), 0);
-  std::vector<std::array<int, 3>> stack{start}, members;
-  visited[v.index(start[0], start[1], start[2])] = 1;
+  std::vector<std::array<int, 3>> members;
   std::array<int, 3> lo = start, hi = start;
-  while (!stack.empty()) {
-    const auto p = stack.back();
-    stack.pop_back();
-    members.push_back(p);
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-    for (const auto& s : kSteps) {
-      const int i = p[0] + s[0], j = p[1] + s[1], k = p[2] + s[2];
-      if (i < 0 || j < 0 || k < 0 || i >= d[0] || j >= d[1] || k >= d[2]) continue;
-      const std::size_t n = v.index(i, j, k);
-      if (visited[n] || v.data()[n] < threshold) continue;
-      visited[n] = 1;
-      stack.push_back({i, j, k});
-    }
-  }
+  floodFill6(
+      d, v.index(start[0], start[1], start[2]), visited,
+      [&](std::size_t n) { return v.data()[n] >= threshold; },
+      [&](std::size_t, int i, int j, int k) {
+        members.push_back({i, j, k});
+        lo = {std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k)};
+        hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
+      });
   for (int a = 0; a < 3; ++a) {
     crop.lo[a] = std::max(0, lo[a] - 2);
     crop.dims[a] = std::min(d[a] - 1, hi[a] + 2) - crop.lo[a] + 1;
@@ -101,27 +92,16 @@ std::vector<std::uint8_t> growRegion(const Volume& v, const std::array<int, 3>& 
 void fillSliceHoles(std::vector<std::uint8_t>& pool, const Crop& crop) {
   const int nx = crop.dims[0], ny = crop.dims[1];
   std::vector<std::uint8_t> outside(static_cast<std::size_t>(nx) * ny);
-  std::vector<int> stack;
   for (int k = 0; k < crop.dims[2]; ++k) {
     std::uint8_t* slice = pool.data() + crop.index(0, 0, k);
     std::fill(outside.begin(), outside.end(), 0);
-    auto push = [&](int i, int j) {
-      const int n = j * nx + i;
-      if (!slice[n] && !outside[n]) {
-        outside[n] = 1;
-        stack.push_back(n);
-      }
+    auto fillFrom = [&](int i, int j) {
+      floodFill6(
+          {nx, ny, 1}, static_cast<std::size_t>(j) * nx + i, outside,
+          [&](std::size_t n) { return !slice[n]; }, [](std::size_t, int, int, int) {});
     };
-    for (int i = 0; i < nx; ++i) push(i, 0), push(i, ny - 1);
-    for (int j = 0; j < ny; ++j) push(0, j), push(nx - 1, j);
-    while (!stack.empty()) {
-      const int n = stack.back(), i = n % nx, j = n / nx;
-      stack.pop_back();
-      if (i > 0) push(i - 1, j);
-      if (i + 1 < nx) push(i + 1, j);
-      if (j > 0) push(i, j - 1);
-      if (j + 1 < ny) push(i, j + 1);
-    }
+    for (int i = 0; i < nx; ++i) fillFrom(i, 0), fillFrom(i, ny - 1);
+    for (int j = 0; j < ny; ++j) fillFrom(0, j), fillFrom(nx - 1, j);
     for (std::size_t n = 0; n < outside.size(); ++n)
       if (!outside[n]) slice[n] = 1;
   }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/FloodFill.h"
 #include "core/analysis/DistanceTransform.h"
 #include "core/ParallelFor.h"
 
@@ -47,37 +48,19 @@ ChamberSeedFinder::ChamberSeedFinder(const Volume& volume) {
   }
   const std::vector<std::uint8_t> mask = coarseContrast(volume, factor, dims);
   const std::vector<float> D = DistanceTransform::compute(mask, dims, spacing);
-  std::vector<std::int32_t> label(mask.size(), 0);
-  std::vector<std::size_t> stack;
-  auto at = [&](int i, int j, int k) {
-    return (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
-  };
+  std::vector<std::uint8_t> labelled(mask.size(), 0);
   for (std::size_t n = 0; n < mask.size(); ++n) {
-    if (!mask[n] || label[n]) continue;
-    const std::int32_t id = static_cast<std::int32_t>(pools_.size()) + 1;
+    if (!mask[n] || labelled[n]) continue;
     BloodPoolCandidate pool;
     std::size_t best = n;
-    label[n] = id;
-    stack.push_back(n);
-    while (!stack.empty()) {
-      const std::size_t m = stack.back();
-      stack.pop_back();
-      if (D[m] > D[best]) best = m;
-      const int i = static_cast<int>(m % dims[0]), j = static_cast<int>((m / dims[0]) % dims[1]),
-                k = static_cast<int>(m / (static_cast<std::size_t>(dims[0]) * dims[1]));
-      if (i == 0 || j == 0 || k == 0 || i == dims[0] - 1 || j == dims[1] - 1 || k == dims[2] - 1)
-        pool.touchesEdge = true;
-      const int steps[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-      for (const auto& s : steps) {
-        const int a = i + s[0], b = j + s[1], c = k + s[2];
-        if (a < 0 || b < 0 || c < 0 || a >= dims[0] || b >= dims[1] || c >= dims[2]) continue;
-        const std::size_t q = at(a, b, c);
-        if (mask[q] && !label[q]) {
-          label[q] = id;
-          stack.push_back(q);
-        }
-      }
-    }
+    floodFill6(
+        dims, n, labelled, [&](std::size_t m) { return mask[m] != 0; },
+        [&](std::size_t m, int i, int j, int k) {
+          if (D[m] > D[best]) best = m;
+          if (i == 0 || j == 0 || k == 0 || i == dims[0] - 1 || j == dims[1] - 1 ||
+              k == dims[2] - 1)
+            pool.touchesEdge = true;
+        });
     pool.radiusMm = D[best];
     const int i = static_cast<int>(best % dims[0]),
               j = static_cast<int>((best / dims[0]) % dims[1]),

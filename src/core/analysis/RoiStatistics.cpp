@@ -7,11 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 namespace {
-
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 struct PixelPoint {
   double x, y;

@@ -3,15 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 
 namespace {
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 ReslicePlane namedPlane(const std::string& name) {
   return ReslicePlane::named(name, {0, 0, 0}, 1.0, 1, 1);

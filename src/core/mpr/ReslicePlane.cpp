@@ -4,23 +4,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 
 namespace {
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 scaled(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
 Vec3 unit(const Vec3& a, const char* what) {
   const double n = std::sqrt(dot(a, a));
   if (!(n > 1e-9) || !std::isfinite(n))
     throw std::invalid_argument(std::string("reslice plane: the ") + what +
                                 " is zero or not finite");
-  return scaled(a, 1.0 / n);
+  return scale(a, 1.0 / n);
 }
 
 // The named planes' (right, up) in LPS: x = patient's left, y = posterior, z = superior.
@@ -35,7 +30,7 @@ ReslicePlane::ReslicePlane(const Vec3& centre, const Vec3& right, const Vec3& up
     if (!std::isfinite(c)) throw std::invalid_argument("reslice plane: the centre is not finite");
   right_ = unit(right, "right axis");
   const Vec3 u = unit(up, "up axis");
-  up_ = unit(minus(u, scaled(right_, dot(u, right_))), "up axis (parallel to right)");
+  up_ = unit(sub(u, scale(right_, dot(u, right_))), "up axis (parallel to right)");
   if (!(spacingX > 0 && spacingY > 0) || !std::isfinite(spacingX) || !std::isfinite(spacingY))
     throw std::invalid_argument("reslice plane: pixel spacing must be positive");
   if (width <= 0 || height <= 0)
@@ -71,8 +66,8 @@ ReslicePlane ReslicePlane::oblique(const Vec3& centre, const Vec3& normal, doubl
   for (int a = 1; a < 3; ++a)
     if (std::abs(n[a]) > std::abs(n[axis])) axis = a;
   const ReslicePlane& base = named[axis];
-  if (dot(n, base.normal()) < 0) n = scaled(n, -1.0);
-  const Vec3 up = unit(minus(base.up(), scaled(n, dot(base.up(), n))), "up axis");
+  if (dot(n, base.normal()) < 0) n = scale(n, -1.0);
+  const Vec3 up = unit(sub(base.up(), scale(n, dot(base.up(), n))), "up axis");
   return {centre, cross(up, n), up, spacing, spacing, width, height};
 }
 

@@ -4,13 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 
 namespace {
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
 // |q / r| - 1 scaled by the smallest semi-axis: q -> |q / r| is (1 / rmin)-Lipschitz, so this
 // never overstates the distance to the ellipsoid surface and has the exact sign.

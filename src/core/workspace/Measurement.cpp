@@ -4,17 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
 void expectKind(const Measurement& m, MeasurementKind kind, const char* what) {
   if (m.kind != kind)

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/Vec3.h"
+
 namespace cardio {
 namespace {
 
@@ -14,20 +16,13 @@ constexpr double kPositionTolerance = 1e-3;   // mm: two slices closer than this
 constexpr double kSpacingTolerance = 1e-2;    // relative: gaps and uneven spacing
 constexpr double kTiltToleranceDeg = 0.01;
 
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-
 std::string text(const Vec3& v) {
   std::ostringstream s;
   s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
   return s.str();
 }
 
-bool close(const Vec3& a, const Vec3& b) { return norm(minus(a, b)) < kDirectionTolerance; }
+bool close(const Vec3& a, const Vec3& b) { return norm(sub(a, b)) < kDirectionTolerance; }
 
 void checkPlanes(const std::vector<const DicomSlice*>& slices, const std::string& what) {
   const DicomSlice& first = *slices.front();
@@ -81,9 +76,9 @@ std::string checkSpacing(const std::vector<const DicomSlice*>& s, const std::vec
 // tilt in degrees (0 when within tolerance); refuses it unless `rectify`.
 double checkTilt(const std::vector<const DicomSlice*>& s, const Vec3& normal,
                  const std::string& what, bool rectify) {
-  const Vec3 advance = minus(s.back()->position, s.front()->position);
+  const Vec3 advance = sub(s.back()->position, s.front()->position);
   const double along = dot(advance, normal);
-  const Vec3 sideways = minus(advance, {along * normal[0], along * normal[1], along * normal[2]});
+  const Vec3 sideways = sub(advance, {along * normal[0], along * normal[1], along * normal[2]});
   const double angle = std::atan2(norm(sideways), std::abs(along)) * 180.0 / kPi;
   if (angle <= kTiltToleranceDeg) return 0.0;
   std::ostringstream m;
@@ -139,7 +134,7 @@ DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices, cons
     if (stack.tiltDegrees > 0 && !uneven.empty())
       throw std::invalid_argument(uneven + ", and the gantry is tilted: not resampled");
     if (stack.tiltDegrees > 0) {
-      const Vec3 advance = minus(slices.back()->position, slices.front()->position);
+      const Vec3 advance = sub(slices.back()->position, slices.front()->position);
       for (int i = 0; i < 3; ++i) stack.stackAxis[i] = advance[i] / (d.back() - d.front());
       std::ostringstream w;
       w << what << ": gantry tilt of " << stack.tiltDegrees
