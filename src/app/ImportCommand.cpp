@@ -1,6 +1,6 @@
-// `cardio4d import DICOM --out DIR [--series UID] [--format F] [--json]`: a scanner's DICOM
-// export (a folder of any depth, or one file) to the 4D folder (manifest.json + one volume per
-// phase) the rest of the program reads, saying what it found and which phase key it used.
+// `cardio4d import DICOM --out DIR [--series UID[,UID...]] [--format F] [--json]`: a scanner's
+// DICOM export (a folder of any depth, or one file) to the 4D folder (manifest.json + one volume
+// per phase) the rest of the program reads, saying what it found and which phase key it used.
 #include <unistd.h>
 
 #include <iostream>
@@ -8,6 +8,7 @@
 
 #include "ArgParser.h"
 #include "Command.h"
+#include "DicomCandidateText.h"
 #include "io/dicom/DicomSeriesReader.h"
 #include "io/volume/SeriesLoader.h"
 
@@ -15,12 +16,16 @@ namespace cardio {
 namespace {
 
 const char* const kUsage =
-    "usage: cardio4d import DICOM --out DIR [--series UID] [--resample-gaps] [--rectify-tilt]\n"
-    "                       [--format F] [--json]\n\n"
+    "usage: cardio4d import DICOM --out DIR [--series UID[,UID...]] [--resample-gaps]\n"
+    "                       [--rectify-tilt] [--format F] [--json]\n\n"
     "Reads the DICOM images under DICOM (any sub-folder depth and file names; other files are\n"
     "ignored and counted), groups them into one 4D stack (phases as one series each or all in\n"
     "one), and writes DIR: manifest.json and one volume per phase, int16 HU, LPS geometry.\n"
-    "  --series UID  load the stack holding this SeriesInstanceUID (default: the largest)\n"
+    "  --series UIDS only the images of these SeriesInstanceUIDs (comma-separated). Without\n"
+    "                it, images that would sit at one position in one phase (a BestDiast\n"
+    "                reconstruction beside the phases, a copy under a new UID) split by series\n"
+    "                into candidate studies; all are listed, the one with phase tags (most\n"
+    "                phases, then most images) is loaded, and the reason is printed\n"
     "  --resample-gaps  resample uneven slice spacing (a missing slice, a gap) to the median\n"
     "                spacing with a warning, instead of refusing the study\n"
     "  --rectify-tilt   resample a gantry-tilted stack onto planes along the slice normal\n"
@@ -49,6 +54,8 @@ nlohmann::json report(const DicomImport& r, const std::string& out) {
           {"frame_of_reference_uid", r.frameOfReferenceUid},
           {"transfer_syntax_uid", r.transferSyntaxUid},
           {"stacks_found", r.stacksFound},
+          {"candidates", candidatesJson(r)},
+          {"candidate_reason", r.candidateReason},
           {"files", r.files},
           {"ignored_non_dicom_files", r.nonDicomFiles},
           {"ignored_dicom_without_image", r.nonImageDicomFiles},
@@ -64,6 +71,7 @@ void printText(const DicomImport& r, const std::string& out) {
     std::cout << "  " << p.rrPercent << " %  " << p.slices << " slices  " << p.firstFile << "\n";
   std::cout << "  files " << r.files << ", ignored: " << r.nonDicomFiles << " not DICOM, "
             << r.nonImageDicomFiles << " DICOM without an image\n";
+  printCandidates(r, std::cout);
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 
@@ -79,7 +87,7 @@ int runImport(const std::vector<std::string>& argv) {
   const auto out = args.value("out");
   if (!out || out->empty()) throw UsageError(std::string("--out DIR is required\n") + kUsage);
   DicomImportOptions options;
-  options.seriesUid = args.value("series", "");
+  if (const auto series = args.value("series")) options.seriesUids = seriesList(*series);
   options.resampleGaps = args.has("resample-gaps");
   options.rectifyTilt = args.has("rectify-tilt");
   // A progress line on a terminal only: redirected output stays one clean report.

@@ -11,78 +11,11 @@
 #include <string>
 
 #include "io/dicom/DicomSeriesReader.h"
+#include "support/DicomElements.h"
 #include "support/TempDir.h"
 
 namespace cardio {
 namespace {
-
-// Explicit VR little endian data elements.
-class Elements {
- public:
-  Elements& text(uint16_t g, uint16_t e, const char* vr, std::string v) {
-    if (v.size() % 2) v += std::string(vr) == "UI" ? '\0' : ' ';
-    head(g, e, vr);
-    u16(static_cast<uint16_t>(v.size()));
-    bytes_ += v;
-    return *this;
-  }
-  Elements& us(uint16_t g, uint16_t e, uint16_t v) {
-    head(g, e, "US");
-    u16(2);
-    u16(v);
-    return *this;
-  }
-  Elements& fd(uint16_t g, uint16_t e, double v) {
-    head(g, e, "FD");
-    u16(8);
-    raw(&v, 8);
-    return *this;
-  }
-  Elements& fl(uint16_t g, uint16_t e, float v) {
-    head(g, e, "FL");
-    u16(4);
-    raw(&v, 4);
-    return *this;
-  }
-  // A sequence of items of undefined length.
-  Elements& sequence(uint16_t g, uint16_t e, const std::vector<Elements>& items) {
-    head(g, e, "SQ");
-    u16(0);
-    u32(0xffffffffu);
-    for (const Elements& item : items) {
-      tag(0xfffe, 0xe000);
-      u32(0xffffffffu);
-      bytes_ += item.bytes_;
-      tag(0xfffe, 0xe00d);
-      u32(0);
-    }
-    tag(0xfffe, 0xe0dd);
-    u32(0);
-    return *this;
-  }
-  Elements& pixels(const std::vector<int16_t>& v) {
-    head(0x7fe0, 0x0010, "OW");
-    u16(0);
-    u32(static_cast<uint32_t>(v.size() * 2));
-    raw(v.data(), v.size() * 2);
-    return *this;
-  }
-  const std::string& bytes() const { return bytes_; }
-
- private:
-  void tag(uint16_t g, uint16_t e) {
-    u16(g);
-    u16(e);
-  }
-  void head(uint16_t g, uint16_t e, const char* vr) {
-    tag(g, e);
-    bytes_ += std::string(vr, 2);
-  }
-  void u16(uint16_t v) { raw(&v, 2); }
-  void u32(uint32_t v) { raw(&v, 4); }
-  void raw(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
-  std::string bytes_;
-};
 
 constexpr int kCols = 5, kRows = 4, kSlices = 6, kPhases = 2;
 constexpr double kRr = 900.0;
@@ -94,18 +27,6 @@ int16_t stored(int p, int k, int j, int i) {
 
 std::string enhancedCtFile() {
   const char* sop = "1.2.840.10008.5.1.4.1.1.2.1";  // Enhanced CT Image Storage
-  Elements metaBody;
-  metaBody.text(0x0002, 0x0002, "UI", sop)
-      .text(0x0002, 0x0003, "UI", "1.2.3.4.5.6.7")
-      .text(0x0002, 0x0010, "UI", "1.2.840.10008.1.2.1");
-  std::string out(128, '\0');
-  out += "DICM";
-  // (0002,0000) FileMetaInformationGroupLength, UL: the length of the rest of the group.
-  const uint32_t length = static_cast<uint32_t>(metaBody.bytes().size());
-  out += std::string("\x02\x00\x00\x00UL\x04\x00", 8);
-  out.append(reinterpret_cast<const char*>(&length), 4);
-  out += metaBody.bytes();
-
   Elements orientation, measures, transform, shared;
   orientation.text(0x0020, 0x0037, "DS", "1\\0\\0\\0\\1\\0");
   measures.text(0x0018, 0x0050, "DS", "2.5").text(0x0028, 0x0030, "DS", "0.75\\0.5");
@@ -149,7 +70,7 @@ std::string enhancedCtFile() {
       .sequence(0x5200, 0x9229, {shared})
       .sequence(0x5200, 0x9230, perFrame)
       .pixels(pixels);
-  return out + body.bytes();
+  return part10(sop, "1.2.3.4.5.6.7", body);
 }
 
 TEST(DicomEnhancedCt, PerFrameGroupsGivePhasesPositionsAndVoxels) {

@@ -18,6 +18,9 @@ HuHistogram::HuHistogram(const PhaseSeries& series, int bins, double huMin, doub
     for (std::size_t i = 0; i < v.voxelCount(); ++i) ++values[static_cast<std::uint16_t>(d[i])];
     total_ += v.voxelCount();
   }
+  padding_ = values[static_cast<std::uint16_t>(kPaddingHu)];
+  values[static_cast<std::uint16_t>(kPaddingHu)] = 0;
+  total_ -= padding_;
   const double scale = bins / (huMax - huMin);
   for (int value = -32768; value < 32768; ++value) {
     const std::uint64_t n = values[static_cast<std::uint16_t>(value)];

@@ -14,6 +14,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -71,11 +74,39 @@ class Header {
     if (!v.IsValid() || v.GetNumberOfValues() == 0) return std::nullopt;
     return v.AsDouble();
   }
+  // A private number written as text (CS, DS, IS) or, in implicit VR files, as UN bytes.
+  std::optional<double> privateNumber(vtkDICOMTag tag, const std::string& creator) const {
+    const vtkDICOMTag resolved = m_->ResolvePrivateTag(tag, creator);
+    if (resolved == vtkDICOMTag(0xffff, 0xffff) || !has(resolved)) return std::nullopt;
+    const vtkDICOMValue& v = value(resolved);
+    std::string text = v.AsString();
+    if (text.empty() && v.GetVR() == vtkDICOMVR::UN && v.GetUnsignedCharData())
+      text.assign(reinterpret_cast<const char*>(v.GetUnsignedCharData()), v.GetVL());
+    char* end = nullptr;
+    const double number = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || !std::isfinite(number)) return std::nullopt;
+    return number;
+  }
 
  private:
   vtkDICOMMetaData* m_;
   int frame_;
 };
+
+// Half a unit of the last decimal a DS value is written with: "12.3" -> 0.05, "-250" -> 0.5,
+// "1.25e2" -> 0.5. The scanner rounded the position to that; the stack checks allow for it.
+double writtenRounding(const std::string& ds) {
+  const std::size_t e = ds.find_first_of("eE");
+  const std::string mantissa = ds.substr(0, e);
+  const std::size_t point = mantissa.find('.');
+  int decimals = 0;
+  if (point != std::string::npos)
+    while (point + 1 + decimals < mantissa.size() &&
+           std::isdigit(static_cast<unsigned char>(mantissa[point + 1 + decimals])))
+      ++decimals;
+  if (e != std::string::npos) decimals -= std::atoi(ds.c_str() + e + 1);
+  return 0.5 * std::pow(10.0, -std::clamp(decimals, -6, 16));
+}
 
 void readPlane(const Header& h, DicomSlice& s) {
   const vtkDICOMValue& position = h.value(DC::ImagePositionPatient);
@@ -84,6 +115,7 @@ void readPlane(const Header& h, DicomSlice& s) {
   if (s.hasPlane)
     for (int i = 0; i < 3; ++i) {
       s.position[i] = position.GetDouble(i);
+      s.positionRounding[i] = writtenRounding(position.GetString(i));
       s.rowDirection[i] = orientation.GetDouble(i);
       s.columnDirection[i] = orientation.GetDouble(3 + i);
     }
@@ -94,12 +126,34 @@ void readPlane(const Header& h, DicomSlice& s) {
   }
 }
 
+// A padding value as the decoder hands stored pixels back: masked to BitsStored and, for signed
+// pixels, sign-extended. Scanners write it as US or SS whatever the pixels are (GE: US 63536 on
+// signed images, which is -2000).
+long storedPixelValue(long long written, const DicomSlice& s) {
+  const int bits = std::clamp(s.bitsStored, 1, 32);
+  const long long span = 1LL << bits;
+  long long v = written & (span - 1);
+  if (s.pixelRepresentation == 1 && v >= span / 2) v -= span;
+  return static_cast<long>(v);
+}
+
+void readPadding(const Header& h, DicomSlice& s) {
+  const vtkDICOMValue& value = h.value(DC::PixelPaddingValue);
+  if (!value.IsValid() || value.GetNumberOfValues() == 0) return;
+  const long low = storedPixelValue(value.AsInt64(), s);
+  const vtkDICOMValue& limit = h.value(DC::PixelPaddingRangeLimit);
+  const long high =
+      limit.IsValid() && limit.GetNumberOfValues() ? storedPixelValue(limit.AsInt64(), s) : low;
+  s.padding = std::make_pair(std::min(low, high), std::max(low, high));
+}
+
 void readPhaseTags(const Header& h, DicomSlice& s) {
   s.nominalPercent = h.optional(DC::NominalPercentageOfCardiacPhase);
   s.triggerDelayMs =
       h.optional(DC::CardiacSynchronizationSequence, DC::NominalCardiacTriggerDelayTime);
   s.rrIntervalMs = h.optional(DC::CardiacSynchronizationSequence, DC::RRIntervalTimeNominal);
   s.scanOptions = h.text(DC::ScanOptions);
+  s.gePercent = h.privateNumber(vtkDICOMTag(0x0045, 0x0033), "GEMS_HELIOS_01");
   s.triggerTimeMs = h.optional(DC::TriggerTime);
   s.cardiacNumberOfImages = static_cast<int>(h.number(DC::CardiacNumberOfImages, 0));
   if (const auto t = h.optional(DC::TemporalPositionIdentifier))
@@ -140,6 +194,7 @@ DicomSlice readSlice(vtkDICOMMetaData* meta, const std::string& file, int frame,
   s.bitsAllocated = static_cast<int>(h.number(DC::BitsAllocated, 16));
   s.bitsStored = static_cast<int>(h.number(DC::BitsStored, s.bitsAllocated));
   s.pixelRepresentation = static_cast<int>(h.number(DC::PixelRepresentation, 0));
+  readPadding(h, s);
   readPhaseTags(h, s);
   return s;
 }

@@ -15,9 +15,12 @@ std::optional<double> median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::optional<double> rrInterval(const std::vector<DicomSlice>& slices) {
+using Slices = std::vector<const DicomSlice*>;
+
+std::optional<double> rrInterval(const Slices& slices) {
   std::vector<double> rr;
-  for (const DicomSlice& s : slices) {
+  for (const DicomSlice* p : slices) {
+    const DicomSlice& s = *p;
     if (s.rrIntervalMs && *s.rrIntervalMs > 0)
       rr.push_back(*s.rrIntervalMs);
     else if (s.nominalIntervalMs && *s.nominalIntervalMs > 0)
@@ -42,11 +45,10 @@ std::vector<double> equallySpaced(const std::vector<double>& values) {
 // The slice's value under one key, or nothing when the slice does not carry it.
 using KeyValue = std::function<std::optional<double>(const DicomSlice&)>;
 
-bool everySlice(const std::vector<DicomSlice>& slices, const KeyValue& value,
-                std::vector<double>& out) {
+bool everySlice(const Slices& slices, const KeyValue& value, std::vector<double>& out) {
   out.clear();
-  for (const DicomSlice& s : slices) {
-    const auto v = value(s);
+  for (const DicomSlice* s : slices) {
+    const auto v = value(*s);
     if (!v) return false;
     out.push_back(*v);
   }
@@ -88,6 +90,12 @@ std::optional<double> DicomPhaseKey::scanOptionsPercent(const std::string& scanO
 }
 
 DicomPhaseAssignment DicomPhaseKey::assign(const std::vector<DicomSlice>& slices) {
+  Slices pointers;
+  for (const DicomSlice& s : slices) pointers.push_back(&s);
+  return assign(pointers);
+}
+
+DicomPhaseAssignment DicomPhaseKey::assign(const std::vector<const DicomSlice*>& slices) {
   DicomPhaseAssignment a;
   a.rrIntervalMs = rrInterval(slices);
   std::vector<double> v;
@@ -106,6 +114,10 @@ DicomPhaseAssignment DicomPhaseKey::assign(const std::vector<DicomSlice>& slices
     a.key = "ScanOptions (0018,0022) TP<pct>PC";
     a.slicePercent = v;
   } else if (everySlice(
+                 slices, [](const DicomSlice& s) { return s.gePercent; }, v)) {
+    a.key = "GE PctRpeakDelay (0045,xx33 GEMS_HELIOS_01)";
+    a.slicePercent = v;
+  } else if (everySlice(
                  slices,
                  [](const DicomSlice& s) {
                    return s.cardiacNumberOfImages > 1 ? s.triggerTimeMs : std::nullopt;
@@ -114,7 +126,7 @@ DicomPhaseAssignment DicomPhaseKey::assign(const std::vector<DicomSlice>& slices
     a.key = "TriggerTime (0018,1060) with CardiacNumberOfImages";
     if (a.rrIntervalMs) {
       for (double t : v) a.slicePercent.push_back(roundPercent(100.0 * t / *a.rrIntervalMs));
-      a.slicePercent = snapToGrid(a.slicePercent, slices.front().cardiacNumberOfImages);
+      a.slicePercent = snapToGrid(a.slicePercent, slices.front()->cardiacNumberOfImages);
     } else {
       a.slicePercent = equallySpaced(v);
       a.warnings.push_back(

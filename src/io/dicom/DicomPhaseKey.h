@@ -5,8 +5,9 @@
 //   1. NominalPercentageOfCardiacPhase (0020,9241), root or per-frame;
 //   2. NominalCardiacTriggerDelayTime (0020,9153) over the R-R interval;
 //   3. Siemens' ScanOptions "TP<pct>PC..." (TP30PC0965 is 30 %);
-//   4. TriggerTime (0018,1060) with CardiacNumberOfImages (0018,1090) > 1, over the R-R interval;
-//   5. TemporalPositionIdentifier (0020,0100), phases equally spaced.
+//   4. GE's private PctRpeakDelay (0045,xx33, creator GEMS_HELIOS_01), a percent of R-R;
+//   5. TriggerTime (0018,1060) with CardiacNumberOfImages (0018,1090) > 1, over the R-R interval;
+//   6. TemporalPositionIdentifier (0020,0100), phases equally spaced.
 // The first key every slice carries wins. The R-R interval comes from RRIntervalTimeNominal,
 // NominalInterval or 60000 / HeartRate.
 #include <optional>
@@ -26,6 +27,7 @@ struct DicomPhaseAssignment {
 
 class DicomPhaseKey {
  public:
+  static DicomPhaseAssignment assign(const std::vector<const DicomSlice*>& slices);
   static DicomPhaseAssignment assign(const std::vector<DicomSlice>& slices);
   // "TP30PC0965" -> 30; empty when the text holds no TP<number>PC.
   static std::optional<double> scanOptionsPercent(const std::string& scanOptions);

@@ -20,6 +20,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/PaddingHu.h"
 #include "io/VtkErrorLog.h"
 
 namespace cardio {
@@ -90,14 +91,20 @@ vtkSmartPointer<vtkImageData> decode(const std::vector<std::string>& files, cons
   return image;
 }
 
+// Stored values to HU: padding (the slice's PixelPaddingValue range, in stored values) becomes
+// kPaddingHu; the rest is rescaled and clamped to [-32767, 32767], leaving -32768 to padding.
 template <typename T>
-std::size_t rescalePlane(const T* stored, std::size_t count, double slope, double intercept,
-                         int16_t* hu) {
+std::size_t rescalePlane(const T* stored, std::size_t count, const DicomSlice& s, int16_t* hu) {
   std::size_t clamped = 0;
+  const long low = s.padding ? s.padding->first : 1, high = s.padding ? s.padding->second : 0;
   for (std::size_t n = 0; n < count; ++n) {
-    double v = std::round(stored[n] * slope + intercept);
-    if (v < -32768.0 || v > 32767.0) {
-      v = v < 0 ? -32768.0 : 32767.0;
+    if (stored[n] >= low && stored[n] <= high) {
+      hu[n] = kPaddingHu;
+      continue;
+    }
+    double v = std::round(stored[n] * s.rescaleSlope + s.rescaleIntercept);
+    if (v < kPaddingHu + 1.0 || v > 32767.0) {
+      v = v < 0 ? kPaddingHu + 1.0 : 32767.0;
       ++clamped;
     }
     hu[n] = static_cast<int16_t>(v);
@@ -110,24 +117,18 @@ std::size_t rescale(vtkImageData* image, int plane, const DicomSlice& s, std::si
   const void* p = image->GetScalarPointer(0, 0, plane);
   switch (image->GetScalarType()) {
     case VTK_SHORT:
-      return rescalePlane(static_cast<const short*>(p), count, s.rescaleSlope, s.rescaleIntercept,
-                          hu);
+      return rescalePlane(static_cast<const short*>(p), count, s, hu);
     case VTK_UNSIGNED_SHORT:
-      return rescalePlane(static_cast<const unsigned short*>(p), count, s.rescaleSlope,
-                          s.rescaleIntercept, hu);
+      return rescalePlane(static_cast<const unsigned short*>(p), count, s, hu);
     case VTK_CHAR:
     case VTK_SIGNED_CHAR:
-      return rescalePlane(static_cast<const signed char*>(p), count, s.rescaleSlope,
-                          s.rescaleIntercept, hu);
+      return rescalePlane(static_cast<const signed char*>(p), count, s, hu);
     case VTK_UNSIGNED_CHAR:
-      return rescalePlane(static_cast<const unsigned char*>(p), count, s.rescaleSlope,
-                          s.rescaleIntercept, hu);
+      return rescalePlane(static_cast<const unsigned char*>(p), count, s, hu);
     case VTK_INT:
-      return rescalePlane(static_cast<const int*>(p), count, s.rescaleSlope, s.rescaleIntercept,
-                          hu);
+      return rescalePlane(static_cast<const int*>(p), count, s, hu);
     case VTK_UNSIGNED_INT:
-      return rescalePlane(static_cast<const unsigned int*>(p), count, s.rescaleSlope,
-                          s.rescaleIntercept, hu);
+      return rescalePlane(static_cast<const unsigned int*>(p), count, s, hu);
     default:
       throw std::invalid_argument(s.name() + ": unsupported pixel type " +
                                   std::string(image->GetScalarTypeAsString()));
@@ -149,14 +150,16 @@ Volume resampleAlongNormal(const Volume& source, const DicomStack& stack) {
     const int16_t* b = a + plane;
     int16_t* o = out.data() + static_cast<std::size_t>(k) * plane;
     for (std::size_t n = 0; n < plane; ++n)
-      o[n] = static_cast<int16_t>(std::lround((1.0 - w) * a[n] + w * b[n]));
+      o[n] = isPadding(a[n]) || isPadding(b[n])
+                 ? (w < 0.5 ? a[n] : b[n])  // padding is not blended into tissue
+                 : static_cast<int16_t>(std::lround((1.0 - w) * a[n] + w * b[n]));
   }
   return out;
 }
 
 // A tilted stack (planes sheared along the stacking direction) resampled by vtk-dicom's
 // rectifier onto planes perpendicular to the normal; the geometry is the rectifier's.
-Volume rectify(const Volume& source, const DicomStack& stack) {
+Volume rectifyVoxels(const Volume& source, const DicomStack& stack) {
   const VolumeGeometry& g = stack.geometry;
   vtkNew<vtkImageData> image;
   image->SetDimensions(g.dimensions[0], g.dimensions[1], source.dimensions()[2]);
@@ -191,6 +194,24 @@ Volume rectify(const Volume& source, const DicomStack& stack) {
   Volume v(rg);
   std::memcpy(v.data(), out->GetScalarPointer(), v.voxelCount() * sizeof(int16_t));
   return v;
+}
+
+// Padding takes no part in the windowed-sinc resampling: it is rectified as air, and where its
+// own rectified mask passes one half, the voxel is padding again.
+Volume rectify(const Volume& source, const DicomStack& stack) {
+  const int16_t* d = source.data();
+  if (std::none_of(d, d + source.voxelCount(), isPadding)) return rectifyVoxels(source, stack);
+  Volume air = source, mask(source.geometry(), 0);
+  for (std::size_t n = 0; n < source.voxelCount(); ++n)
+    if (isPadding(d[n])) {
+      air.data()[n] = -1024;
+      mask.data()[n] = 1000;
+    }
+  Volume out = rectifyVoxels(air, stack);
+  const Volume padded = rectifyVoxels(mask, stack);
+  for (std::size_t n = 0; n < out.voxelCount(); ++n)
+    if (padded.data()[n] > 500) out.data()[n] = kPaddingHu;
+  return out;
 }
 
 }  // namespace

@@ -7,30 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/dicom/DicomCandidates.h"
 #include "io/dicom/DicomFolderScan.h"
 #include "io/dicom/DicomPhaseKey.h"
 #include "io/dicom/DicomPixelReader.h"
+#include "io/dicom/DicomSameStack.h"
 #include "io/dicom/DicomStackGeometry.h"
 
 namespace cardio {
 namespace {
-
-std::string rounded(double v, double step) {
-  std::ostringstream s;
-  s << std::llround(v / step);
-  return s.str();
-}
-
-// Planes that may belong to one 4D stack share this key (the phase is not in it).
-std::string stackKey(const DicomSlice& s) {
-  std::ostringstream k;
-  k << s.studyUid << "|" << s.frameOfReferenceUid << "|";
-  for (double c : s.rowDirection) k << rounded(c, 1e-3) << ",";
-  for (double c : s.columnDirection) k << rounded(c, 1e-3) << ",";
-  k << "|" << rounded(s.rowSpacing, 1e-4) << "x" << rounded(s.columnSpacing, 1e-4) << "|" << s.rows
-    << "x" << s.columns << "|" << s.kernel << "|" << rounded(s.sliceThickness, 1e-3);
-  return k.str();
-}
 
 std::string percentName(double p) {
   std::ostringstream s;
@@ -48,61 +33,73 @@ void checkPixels(const std::vector<const DicomSlice*>& slices) {
   }
 }
 
-// What makes two planes' stack keys differ, for messages.
-std::string keyDifference(const DicomSlice& a, const DicomSlice& b) {
-  if (a.studyUid != b.studyUid) return "StudyInstanceUID";
-  if (a.frameOfReferenceUid != b.frameOfReferenceUid) return "FrameOfReferenceUID";
-  if (a.rows != b.rows || a.columns != b.columns) return "matrix (Rows/Columns)";
-  if (a.kernel != b.kernel) return "ConvolutionKernel";
-  if (std::abs(a.sliceThickness - b.sliceThickness) > 1e-3) return "SliceThickness";
-  if (std::abs(a.rowSpacing - b.rowSpacing) > 1e-4 ||
-      std::abs(a.columnSpacing - b.columnSpacing) > 1e-4)
-    return "PixelSpacing";
-  return "ImageOrientationPatient";
-}
-
-// One series split over two stacks: its planes disagree in orientation, spacing or matrix, which
-// no scanner's 4D export does (localizers and other reconstructions come as their own series).
-void refuseSplitSeries(const std::map<std::string, std::vector<const DicomSlice*>>& stacks,
-                       const std::vector<const DicomSlice*>& chosen) {
-  std::map<std::string, const DicomSlice*> chosenSeries;
-  for (const DicomSlice* s : chosen) chosenSeries.emplace(s->seriesUid, s);
-  for (const auto& [key, slices] : stacks) {
-    if (&slices == &chosen) continue;
-    for (const DicomSlice* s : slices) {
-      const auto it = chosenSeries.find(s->seriesUid);
-      if (it == chosenSeries.end()) continue;
-      throw std::invalid_argument("series " + s->seriesUid +
-                                  " is not one stack: " + keyDifference(*it->second, *s) +
-                                  " differs between " + it->second->name() + " and " + s->name());
+// The planes of the series asked for; refuses a UID that none carries, listing those found.
+std::vector<const DicomSlice*> selectSeries(const DicomScan& scan,
+                                            const std::vector<std::string>& uids,
+                                            const std::string& path) {
+  std::vector<const DicomSlice*> out;
+  for (const DicomSlice& s : scan.slices)
+    if (uids.empty() || std::find(uids.begin(), uids.end(), s.seriesUid) != uids.end())
+      out.push_back(&s);
+  for (const std::string& uid : uids)
+    if (std::none_of(out.begin(), out.end(),
+                     [&](const DicomSlice* s) { return s->seriesUid == uid; })) {
+      std::map<std::string, std::string> found;
+      for (const DicomSlice& s : scan.slices) found.emplace(s.seriesUid, s.seriesDescription);
+      std::string list;
+      for (const auto& [u, description] : found)
+        list += (list.empty() ? "" : ", ") + u + " \"" + description + "\"";
+      throw std::invalid_argument(path + ": no series " + uid + " among the images found (" + list +
+                                  ")");
     }
-  }
+  return out;
 }
 
-std::vector<const DicomSlice*> chooseStack(const DicomScan& scan, const DicomImportOptions& o,
-                                           const std::string& path, DicomImport& out) {
-  std::map<std::string, std::vector<const DicomSlice*>> stacks;
-  for (const DicomSlice& s : scan.slices) stacks[stackKey(s)].push_back(&s);
-  out.stacksFound = stacks.size();
-  const std::vector<const DicomSlice*>* chosen = nullptr;
-  for (const auto& [key, slices] : stacks) {
-    const bool holdsSeries = std::any_of(slices.begin(), slices.end(), [&](const DicomSlice* s) {
-      return s->seriesUid == o.seriesUid;
-    });
-    if (!o.seriesUid.empty() ? holdsSeries : (!chosen || slices.size() > chosen->size()))
-      chosen = &slices;
+// One series in two candidates: its planes disagree in orientation, spacing or matrix, which no
+// scanner's 4D export does (localizers and other reconstructions come as their own series).
+void refuseSplitSeries(const DicomCandidateChoice& choice) {
+  const DicomCandidate& chosen = choice.candidates.front();
+  for (std::size_t c = 1; c < choice.candidates.size(); ++c)
+    for (const DicomSlice* s : choice.candidates[c].series)
+      for (const DicomSlice* own : chosen.series)
+        if (own->seriesUid == s->seriesUid)
+          throw std::invalid_argument("series " + s->seriesUid + " is not one stack: " +
+                                      DicomSameStack::planeDifference(*own, *s) +
+                                      " differs between " + own->name() + " and " + s->name());
+}
+
+DicomCandidateReport reportOf(const DicomCandidate& c) {
+  DicomCandidateReport r;
+  for (const DicomSlice* s : c.series) {
+    r.seriesUids.push_back(s->seriesUid);
+    r.seriesDescriptions.push_back(s->seriesDescription);
   }
-  if (!chosen)
-    throw std::invalid_argument(path + ": no series " + o.seriesUid + " among the images found");
-  refuseSplitSeries(stacks, *chosen);
-  for (const auto& [key, slices] : stacks)
-    if (&slices != chosen)
-      out.warnings.push_back("also found, not loaded: " + std::to_string(slices.size()) +
-                             " image(s) of series " + slices.front()->seriesUid + " \"" +
-                             slices.front()->seriesDescription + "\" (" +
-                             std::to_string(slices.front()->columns) + "x" +
-                             std::to_string(slices.front()->rows) + ")");
-  return *chosen;
+  r.phases = c.phases;
+  r.images = c.slices.size();
+  r.key = c.key;
+  r.columns = c.slices.front()->columns;
+  r.rows = c.slices.front()->rows;
+  return r;
+}
+
+std::vector<const DicomSlice*> chooseCandidate(const DicomScan& scan, const DicomImportOptions& o,
+                                               const std::string& path, DicomImport& out) {
+  const DicomCandidateChoice choice = DicomCandidates::find(selectSeries(scan, o.seriesUids, path));
+  out.stacksFound = choice.stacks;
+  out.candidateReason = choice.reason;
+  for (const DicomCandidate& c : choice.candidates) out.candidates.push_back(reportOf(c));
+  refuseSplitSeries(choice);
+  for (std::size_t k = 1; k < choice.candidates.size(); ++k) {
+    const DicomCandidateReport& c = out.candidates[k];
+    std::string series = c.seriesUids.front() + " \"" + c.seriesDescriptions.front() + "\"";
+    if (c.seriesUids.size() > 1)
+      series += " and " + std::to_string(c.seriesUids.size() - 1) + " other series";
+    out.warnings.push_back("also found, not loaded: " + std::to_string(c.images) +
+                           " image(s) of series " + series + " (" + std::to_string(c.columns) +
+                           "x" + std::to_string(c.rows) + ", " + std::to_string(c.phases) +
+                           " phase(s))");
+  }
+  return choice.candidates.front().slices;
 }
 
 // Slices per phase, keyed by R-R percent; 100 % is the next cycle's 0 %.
@@ -129,17 +126,6 @@ std::map<double, std::vector<const DicomSlice*>> splitPhases(
   return phases;
 }
 
-std::string geometryDifference(const VolumeGeometry& a, const VolumeGeometry& b) {
-  if (a.dimensions != b.dimensions) return "dimensions " + a.describe() + " vs " + b.describe();
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(a.spacing[i] - b.spacing[i]) > 1e-4)
-      return "spacing " + a.describe() + " vs " + b.describe();
-  std::ostringstream s;
-  s << "origin (" << a.origin[0] << ", " << a.origin[1] << ", " << a.origin[2] << ") vs ("
-    << b.origin[0] << ", " << b.origin[1] << ", " << b.origin[2] << ") or orientation";
-  return s.str();
-}
-
 std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const DicomSlice*>>& phases,
                                     const DicomPhaseAssignment& a, const DicomImportOptions& o) {
   std::vector<DicomStack> stacks;
@@ -164,10 +150,13 @@ std::vector<DicomStack> buildStacks(const std::map<double, std::vector<const Dic
                                   std::to_string(stacks[0].geometry.dimensions[2]) + " slices, " +
                                   percentName(it->first) + " has " +
                                   std::to_string(stacks[k].geometry.dimensions[2]));
-    if (!stacks[k].geometry.sameAs(stacks[0].geometry, 1e-3))
+    const std::string differs =
+        DicomSameStack::gridDifference(stacks[0].geometry, stacks[k].geometry);
+    if (!differs.empty())
       throw std::invalid_argument("phases differ: " + percentName(first) + " and " +
-                                  percentName(it->first) + " have different " +
-                                  geometryDifference(stacks[0].geometry, stacks[k].geometry));
+                                  percentName(it->first) + " have different " + differs);
+    // One grid within the tolerance: every phase takes the first one's exactly.
+    stacks[k].geometry = stacks[0].geometry;
   }
   return stacks;
 }
@@ -227,11 +216,9 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   if (!scan.unreadableFiles.empty())
     out.warnings.push_back(std::to_string(scan.unreadableFiles.size()) +
                            " file(s) could not be opened, e.g. " + scan.unreadableFiles.front());
-  const std::vector<const DicomSlice*> chosen = chooseStack(scan, options, path, out);
+  const std::vector<const DicomSlice*> chosen = chooseCandidate(scan, options, path, out);
   checkPixels(chosen);
-  std::vector<DicomSlice> copies;
-  for (const DicomSlice* s : chosen) copies.push_back(*s);
-  const DicomPhaseAssignment assignment = DicomPhaseKey::assign(copies);
+  const DicomPhaseAssignment assignment = DicomPhaseKey::assign(chosen);
   out.key = assignment.key;
   out.warnings.insert(out.warnings.end(), assignment.warnings.begin(), assignment.warnings.end());
   const auto phases = splitPhases(chosen, assignment, out.warnings);

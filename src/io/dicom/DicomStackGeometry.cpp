@@ -6,14 +6,12 @@
 #include <stdexcept>
 
 #include "core/Vec3.h"
+#include "io/dicom/DicomSameStack.h"
 
 namespace cardio {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDirectionTolerance = 1e-4;  // direction cosines agree to this
-constexpr double kPositionTolerance = 1e-3;   // mm: two slices closer than this coincide
-constexpr double kSpacingTolerance = 1e-2;    // relative: gaps and uneven spacing
 constexpr double kTiltToleranceDeg = 0.01;
 
 std::string text(const Vec3& v) {
@@ -22,8 +20,6 @@ std::string text(const Vec3& v) {
   return s.str();
 }
 
-bool close(const Vec3& a, const Vec3& b) { return norm(sub(a, b)) < kDirectionTolerance; }
-
 void checkPlanes(const std::vector<const DicomSlice*>& slices, const std::string& what) {
   const DicomSlice& first = *slices.front();
   for (const DicomSlice* s : slices) {
@@ -31,20 +27,14 @@ void checkPlanes(const std::vector<const DicomSlice*>& slices, const std::string
       throw std::invalid_argument(s->name() +
                                   ": no ImagePositionPatient/ImageOrientationPatient, "
                                   "so it cannot be placed in a volume");
-    auto differ = [&](const std::string& what2) {
-      return std::invalid_argument(what + ": " + what2 + " differs between " + first.name() +
-                                   " and " + s->name());
-    };
-    if (!close(s->rowDirection, first.rowDirection) ||
-        !close(s->columnDirection, first.columnDirection))
-      throw differ("ImageOrientationPatient " + text(first.rowDirection) +
-                   text(first.columnDirection) + " vs " + text(s->rowDirection) +
-                   text(s->columnDirection) + ",");
-    if (s->rows != first.rows || s->columns != first.columns)
-      throw differ("the matrix (Rows/Columns)");
-    if (std::abs(s->rowSpacing - first.rowSpacing) > 1e-4 ||
-        std::abs(s->columnSpacing - first.columnSpacing) > 1e-4)
-      throw differ("PixelSpacing");
+    const std::string differs = DicomSameStack::planeDifference(first, *s);
+    if (differs.empty()) continue;
+    std::string values;
+    if (differs == "ImageOrientationPatient")
+      values = " " + text(first.rowDirection) + text(first.columnDirection) + " vs " +
+               text(s->rowDirection) + text(s->columnDirection) + ",";
+    throw std::invalid_argument(what + ": " + differs + values + " differs between " +
+                                first.name() + " and " + s->name());
   }
 }
 
@@ -55,32 +45,71 @@ double medianStep(const std::vector<double>& d) {
   return steps[steps.size() / 2];
 }
 
-// Empty when the spacing is even; else what is uneven, for the refusal or the warning.
-std::string checkSpacing(const std::vector<const DicomSlice*>& s, const std::vector<double>& d,
-                         double step, const std::string& what) {
+// How far a position as written may be from the true one along `axis`: each component is off by
+// at most its rounding.
+double roundingAlong(const DicomSlice& s, const Vec3& axis) {
+  return std::abs(axis[0]) * s.positionRounding[0] + std::abs(axis[1]) * s.positionRounding[1] +
+         std::abs(axis[2]) * s.positionRounding[2];
+}
+
+double largestRounding(const std::vector<const DicomSlice*>& s, const Vec3& axis) {
+  double largest = 0.0;
+  for (const DicomSlice* slice : s) largest = std::max(largest, roundingAlong(*slice, axis));
+  return largest;
+}
+
+std::string roundingText(double rounding) {
   std::ostringstream m;
-  for (std::size_t i = 1; i < d.size(); ++i) {
-    if (d[i] - d[i - 1] < kPositionTolerance)
-      throw std::invalid_argument(what + ": " + s[i - 1]->name() + " and " + s[i]->name() +
-                                  " are both at position " + text(s[i]->position) +
-                                  " (duplicate slice)");
-    if (std::abs(d[i] - d[i - 1] - step) > kSpacingTolerance * step && m.tellp() == 0)
-      m << what << ": uneven slice spacing, " << d[i] - d[i - 1] << " mm between "
-        << s[i - 1]->name() << " at " << d[i - 1] << " mm and " << s[i]->name() << " at " << d[i]
-        << " mm along the normal (elsewhere " << step << " mm): a missing slice or a gap";
-  }
+  m << "written to +-" << rounding << " mm";
+  return m.str();
+}
+
+// Refuses two planes at one position. Returns empty when every plane lies on the regular grid
+// from the first plane to the last, within the tolerance plus twice the positions' rounding
+// (each position off by up to its rounding, the grid's ends too); else the step furthest from the
+// median step, for the refusal or the warning.
+std::string checkSpacing(const std::vector<const DicomSlice*>& s, const std::vector<double>& d,
+                         double median, const Vec3& normal, const std::string& what) {
+  const double rounding = largestRounding(s, normal);
+  for (std::size_t i = 1; i < d.size(); ++i)
+    if (DicomSameStack::samePosition(d[i], d[i - 1]))
+      throw std::invalid_argument(
+          what + ": " + s[i - 1]->name() + " and " + s[i]->name() + " are both at position " +
+          text(s[i]->position) + " (duplicate slice" +
+          (rounding >= DicomSameStack::kToleranceMm
+               ? "; ImagePositionPatient " + roundingText(rounding) + " may be too coarse"
+               : std::string()) +
+          ")");
+  const double step = (d.back() - d.front()) / (d.size() - 1);
+  const double allowed = DicomSameStack::kToleranceMm + 2.0 * rounding;
+  bool even = true;
+  for (std::size_t i = 1; i + 1 < d.size(); ++i)
+    even &= std::abs(d[i] - (d.front() + i * step)) <= allowed;
+  if (even) return "";
+  std::size_t worst = 1;
+  for (std::size_t i = 2; i < d.size(); ++i)
+    if (std::abs(d[i] - d[i - 1] - median) > std::abs(d[worst] - d[worst - 1] - median)) worst = i;
+  std::ostringstream m;
+  m << what << ": uneven slice spacing, " << d[worst] - d[worst - 1] << " mm between "
+    << s[worst - 1]->name() << " at " << d[worst - 1] << " mm and " << s[worst]->name() << " at "
+    << d[worst] << " mm along the normal (elsewhere " << median << " mm): a missing slice or a gap";
+  if (rounding > 0) m << " (positions " << roundingText(rounding) << ")";
   return m.str();
 }
 
 // The stack must advance along the normal: a sideways drift is a tilted gantry. Returns the
-// tilt in degrees (0 when within tolerance); refuses it unless `rectify`.
+// tilt in degrees (0 when within tolerance, or within what the positions' rounding allows);
+// refuses it unless `rectify`.
 double checkTilt(const std::vector<const DicomSlice*>& s, const Vec3& normal,
                  const std::string& what, bool rectify) {
   const Vec3 advance = sub(s.back()->position, s.front()->position);
   const double along = dot(advance, normal);
-  const Vec3 sideways = sub(advance, {along * normal[0], along * normal[1], along * normal[2]});
-  const double angle = std::atan2(norm(sideways), std::abs(along)) * 180.0 / kPi;
-  if (angle <= kTiltToleranceDeg) return 0.0;
+  const Vec3 sideways = sub(advance, scale(normal, along));
+  const double drift = norm(sideways);
+  const double angle = std::atan2(drift, std::abs(along)) * 180.0 / kPi;
+  const double rounding = drift > 0 ? largestRounding(s, scale(sideways, 1.0 / drift)) : 0.0;
+  if (angle <= kTiltToleranceDeg || drift <= DicomSameStack::kToleranceMm + 2.0 * rounding)
+    return 0.0;
   std::ostringstream m;
   m << what << ": gantry tilt of " << angle << " degrees (slices " << s.front()->name() << " to "
     << s.back()->name() << " advance off their normal)";
@@ -129,7 +158,9 @@ DicomStack DicomStackGeometry::build(std::vector<const DicomSlice*> slices, cons
   double step = first.sliceThickness > 0 ? first.sliceThickness : 1.0;
   if (slices.size() > 1) {
     step = medianStep(d);
-    const std::string uneven = checkSpacing(slices, d, step, what);
+    const std::string uneven = checkSpacing(slices, d, step, normal, what);
+    // An even stack's spacing from its ends: rounded positions make single steps uneven.
+    if (uneven.empty()) step = (d.back() - d.front()) / (slices.size() - 1);
     stack.tiltDegrees = checkTilt(slices, normal, what, rectifyTilt);
     if (stack.tiltDegrees > 0 && !uneven.empty())
       throw std::invalid_argument(uneven + ", and the gantry is tilted: not resampled");
