@@ -144,13 +144,14 @@ TEST(DicomCandidates, UnknownSeriesIsRefusedListingThoseFound) {
   }
 }
 
-// Spacing written 0.70005 in two phase series and 0.70004999 in the other two: 5e-8 mm apart,
-// one stack (rounding them to a key at 1e-4 put them in two).
+// Spacing written 0.70015 in two phase series and 0.70014999 in the other two, direction cosines
+// 0.0005 and 0.00049999: 1e-8 apart, one stack (rounding them to keys at 1e-4 and 1e-3 put them
+// in two, and half the phases were left out).
 TEST(DicomSameStack, LastDecimalsDoNotSplitAStack) {
   TempDir dir("dicom_decimals");
   for (int p = 0; p < 4; ++p) {
     CtSlice s = siemensPhase(25 * p, 10 + p);
-    s.pixelSpacing = p < 2 ? "0.70005\\0.70005" : "0.70004999\\0.70004999";
+    s.pixelSpacing = p < 2 ? "0.70015\\0.70015" : "0.70014999\\0.70014999";
     s.orientation = p < 2 ? "1\\0.0005\\0\\-0.0005\\1\\0" : "1\\0.00049999\\0\\-0.00049999\\1\\0";
     writeSeries(dir.path(), "phase" + std::to_string(p), s, 1000 + 200 * p);
   }

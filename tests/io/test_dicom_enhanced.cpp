@@ -82,6 +82,7 @@ TEST(DicomEnhancedCt, PerFrameGroupsGivePhasesPositionsAndVoxels) {
   ASSERT_EQ(r.series.size(), 2u);
   EXPECT_DOUBLE_EQ(r.series.phase(1).rrPercent, 50.0);
   EXPECT_DOUBLE_EQ(r.series.rrIntervalMs(), kRr);
+  EXPECT_EQ(r.multiFrameDecodes, 1u);  // once for both phases
   const VolumeGeometry& g = r.series.geometry();
   EXPECT_EQ(g.dimensions, (std::array<int, 3>{kCols, kRows, kSlices}));
   EXPECT_DOUBLE_EQ(g.spacing[0], 0.5);

@@ -17,7 +17,6 @@
 #include <cstring>
 #include <iostream>
 #include <sstream>
-#include <map>
 #include <stdexcept>
 
 #include "core/PaddingHu.h"
@@ -217,6 +216,11 @@ Volume rectify(const Volume& source, const DicomStack& stack) {
 }  // namespace
 
 DicomPixels DicomPixelReader::read(const DicomStack& stack) {
+  DicomFrameCache frames;
+  return read(stack, frames);
+}
+
+DicomPixels DicomPixelReader::read(const DicomStack& stack, DicomFrameCache& frames) {
   VolumeGeometry g = stack.geometry;
   g.dimensions[2] = static_cast<int>(stack.slices.size());
   DicomPixels out{Volume(g), 0};
@@ -238,17 +242,16 @@ DicomPixels DicomPixelReader::read(const DicomStack& stack) {
     if (stack.tiltDegrees > 0) out.volume = rectify(out.volume, stack);
     return out;
   }
-  // Multi-frame files: each decoded once, its frames placed where the stack puts them.
-  std::map<std::string, vtkSmartPointer<vtkImageData>> decoded;
+  // Multi-frame files: each decoded once for all phases, its frames placed where the stack puts
+  // them.
   for (std::size_t k = 0; k < stack.slices.size(); ++k) {
     const DicomSlice& s = *stack.slices[k];
-    auto it = decoded.find(s.file);
-    if (it == decoded.end())
-      it = decoded
-               .emplace(s.file, decode({s.file}, s.file, s.transferSyntaxUid,
-                                       {g.dimensions[0], g.dimensions[1], s.frames}))
-               .first;
-    out.clampedVoxels += rescale(it->second, s.frame, s, plane, out.volume.data() + k * plane);
+    vtkImageData* image = frames.image(s, [&] {
+      return decode({s.file}, s.file, s.transferSyntaxUid,
+                    {g.dimensions[0], g.dimensions[1], s.frames});
+    });
+    out.clampedVoxels += rescale(image, s.frame, s, plane, out.volume.data() + k * plane);
+    frames.taken(s);
   }
   if (!stack.sourceOffsets.empty()) out.volume = resampleAlongNormal(out.volume, stack);
   if (stack.tiltDegrees > 0) out.volume = rectify(out.volume, stack);

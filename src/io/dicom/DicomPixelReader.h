@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "core/Volume.h"
+#include "io/dicom/DicomFrameCache.h"
 #include "io/dicom/DicomStackGeometry.h"
 
 namespace cardio {
@@ -18,7 +19,9 @@ struct DicomPixels {
 
 class DicomPixelReader {
  public:
-  // Throws std::invalid_argument naming the file that cannot be decoded.
+  // Throws std::invalid_argument naming the file that cannot be decoded. Multi-frame files come
+  // from `frames`, shared by the phases of one import, so each is decoded once.
+  static DicomPixels read(const DicomStack& stack, DicomFrameCache& frames);
   static DicomPixels read(const DicomStack& stack);
 };
 

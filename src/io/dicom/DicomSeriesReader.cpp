@@ -185,11 +185,12 @@ double rrIntervalOf(const DicomPhaseAssignment& a, std::size_t phases, DicomImpo
 void readPhases(const std::map<double, std::vector<const DicomSlice*>>& phases,
                 const std::vector<DicomStack>& stacks, const DicomProgress& progress,
                 DicomImport& out) {
+  DicomFrameCache frames(stacks);
   auto it = phases.begin();
   for (std::size_t k = 0; k < stacks.size(); ++k, ++it) {
     if (!stacks[k].warning.empty()) out.warnings.push_back(stacks[k].warning);
     if (progress) progress("pixels", k, stacks.size());
-    DicomPixels pixels = DicomPixelReader::read(stacks[k]);
+    DicomPixels pixels = DicomPixelReader::read(stacks[k], frames);
     if (pixels.clampedVoxels)
       out.warnings.push_back(percentName(it->first) + ": " + std::to_string(pixels.clampedVoxels) +
                              " voxel(s) outside the int16 HU range, clamped");
@@ -200,6 +201,7 @@ void readPhases(const std::map<double, std::vector<const DicomSlice*>>& phases,
     report.seriesUids.assign(uids.begin(), uids.end());
     out.phases.push_back(std::move(report));
   }
+  out.multiFrameDecodes = frames.decodes();
   if (progress) progress("pixels", stacks.size(), stacks.size());
 }
 

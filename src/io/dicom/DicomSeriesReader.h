@@ -47,6 +47,7 @@ struct DicomImport {
   std::vector<DicomPhaseReport> phases;
   std::vector<std::string> warnings;
   std::size_t files = 0, nonDicomFiles = 0, nonImageDicomFiles = 0, unreadableFiles = 0;
+  std::size_t multiFrameDecodes = 0;  // multi-frame files decoded (each once, for all phases)
   std::size_t stacksFound = 0;  // stacks of one geometry (studies, localizers, reconstructions)
   std::vector<DicomCandidateReport> candidates;  // [0] is the one loaded
   std::string candidateReason;                   // why; empty when it was the only one
