@@ -13,7 +13,7 @@ build=${CARDIO4D_BUILD_DIR:-$root/build}
 packages=(build-essential cmake pkg-config libvtk9-dev libglfw3-dev libimgui-dev libopenexr-dev
   libusb-1.0-0-dev libserialport-dev libgdcm-dev libvtk-dicom-dev googletest libgtest-dev
   libbenchmark-dev nlohmann-json3-dev libavcodec-dev libavformat-dev libswscale-dev xvfb xauth
-  unzip jq)
+  unzip jq python3-pydicom)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
