@@ -4,12 +4,16 @@
 // -3024 HU and unsigned 0 with intercept -1024 reads as air, both counted as tissue.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 
 #include "core/PaddingHu.h"
 #include "core/analysis/HuHistogram.h"
+#include "io/dicom/DicomFolderScan.h"
 #include "io/dicom/DicomSeriesReader.h"
+#include "io/dicom/DicomSeriesWriter.h"
 #include "support/DicomElements.h"
+#include "support/DicomTestSeries.h"
 #include "support/TempDir.h"
 
 namespace cardio {
@@ -101,6 +105,42 @@ TEST(DicomPadding, HistogramLeavesPaddingOut) {
   EXPECT_EQ(h.total(), 15u);
   EXPECT_EQ(h.padding(), 5u);
   EXPECT_EQ(h.counts().front(), 0u);  // -32768 would have fallen into the lowest bin
+}
+
+}  // namespace
+}  // namespace cardio
+
+namespace cardio {
+namespace {
+
+// A phantom with a padded corner, exported in every vendor style and read back: padding is
+// written as PixelPaddingValue (not as a stored HU that would read back clamped) and returns as
+// padding, every other voxel exact.
+TEST(DicomPadding, SurvivesExportAndImportInEveryStyle) {
+  const PhaseSeries source = phantomSeries(2);
+  PhaseSeries padded(source.rrIntervalMs());
+  for (std::size_t k = 0; k < source.size(); ++k) {
+    Volume v = source.phase(k).volume;
+    for (int z = 0; z < 32; ++z)
+      for (int y = 0; y < 6; ++y)
+        for (int x = 0; x < 6 - y; ++x) v.at(x, y, z) = kPaddingHu;
+    padded.add(std::move(v), source.phase(k).rrPercent);
+  }
+  for (const auto vendor : {DicomExportOptions::Vendor::Generic,
+                            DicomExportOptions::Vendor::Siemens, DicomExportOptions::Vendor::Ge}) {
+    TempDir dir("dicom_padding_roundtrip");
+    const auto files =
+        DicomSeriesWriter(DicomExportOptions::forVendor(vendor)).write(padded, dir.file("out"));
+    const DicomScan scan = DicomFolderScan::scan(files.front());
+    ASSERT_TRUE(scan.slices.at(0).padding) << "no PixelPaddingValue written";
+    const DicomImport r = DicomSeriesReader::read(dir.file("out"));
+    ASSERT_EQ(r.series.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(std::memcmp(r.series.phase(k).volume.data(), padded.phase(k).volume.data(),
+                            padded.phase(k).volume.voxelCount() * sizeof(int16_t)),
+                0)
+          << "phase " << k << " of vendor " << static_cast<int>(vendor);
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <vtkDICOMMetaData.h>
 #include <vtkDICOMTagPath.h>
 #include <vtkDICOMUIDGenerator.h>
+#include <vtkDICOMValue.h>
 #include <vtkDICOMWriter.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
@@ -15,9 +16,11 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
+#include "core/PaddingHu.h"
 #include "io/VtkErrorLog.h"
 #include "io/dicom/vtkCardiacCTGenerator.h"
 
@@ -38,18 +41,30 @@ std::string percentText(double percent) {
 
 // Where the stored pixel values sit: HU = stored + intercept (slope 1). Unsigned pixels take
 // intercept -1024 as Siemens writes them, lower when the data reaches below -1024, so that the
-// export is lossless.
+// export is lossless. Padding (kPaddingHu) is written as PixelPaddingValue, a stored value no
+// real voxel takes: -32768 signed (real HU are -32767 and up, intercepts 0 or below), 65535
+// unsigned (real HU reach 32767 - intercept at most).
 struct PixelCoding {
   bool isSigned = true;
   double baseIntercept = 0.0;
+  std::optional<int> paddingStored;
 };
 
 PixelCoding pixelCoding(const PhaseSeries& series, Vendor vendor) {
-  if (vendor != Vendor::Siemens) return {};
   int lowest = 0;
-  for (std::size_t k = 0; k < series.size(); ++k)
-    lowest = std::min<int>(lowest, series.phase(k).volume.range().first);
-  return {false, std::min(-1024.0, static_cast<double>(lowest))};
+  bool padded = false;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Volume& v = series.phase(k).volume;
+    for (const int16_t* hu = v.data(); hu != v.data() + v.voxelCount(); ++hu)
+      if (isPadding(*hu))
+        padded = true;
+      else
+        lowest = std::min<int>(lowest, *hu);
+  }
+  PixelCoding coding;
+  if (vendor == Vendor::Siemens) coding = {false, std::min(-1024.0, static_cast<double>(lowest))};
+  if (padded) coding.paddingStored = coding.isSigned ? -32768 : 65535;
+  return coding;
 }
 
 // Per-slice intercepts step down by 8 HU over four slices (stored values rise to match).
@@ -181,6 +196,10 @@ class Writer {
     m->Set(DC::PatientPosition, std::string(o_.feetFirst ? "FFS" : "HFS"));
     m->Set(DC::ImageType, std::string("ORIGINAL\\PRIMARY\\AXIAL"));
     if (o_.gantryTiltDegrees != 0) m->Set(DC::GantryDetectorTilt, o_.gantryTiltDegrees);
+    if (coding_.paddingStored)
+      m->Set(DC::PixelPaddingValue,
+             vtkDICOMValue(coding_.isSigned ? vtkDICOMVR::SS : vtkDICOMVR::US,
+                           *coding_.paddingStored));
     setPhaseTags(m, phase);
     return m;
   }
@@ -198,7 +217,7 @@ class Writer {
     const double lo = coding_.isSigned ? -32768.0 : 0.0;
     const double hi = coding_.isSigned ? 32767.0 : 65535.0;
     for (std::size_t n = 0; n < static_cast<std::size_t>(nx) * ny; ++n) {
-      const double stored = hu[n] - intercept;
+      const double stored = isPadding(hu[n]) ? *coding_.paddingStored : hu[n] - intercept;
       if (stored < lo || stored > hi)
         throw std::invalid_argument(path + ": HU " + std::to_string(hu[n]) +
                                     " does not fit the pixel range with intercept " +
