@@ -43,6 +43,7 @@ std::string label(double percent) {
 // series carries no phase tag, so it shares every phase).
 struct Series {
   Slices slices;
+  DicomPhaseAssignment own;  // the phase key of its planes alone
   bool tagged = false;
   std::map<std::string, std::vector<double>> positions;
   std::vector<double> all;
@@ -55,7 +56,8 @@ void labelSeries(std::vector<Series>& series) {
   Slices everything, tagged;
   for (Series& s : series) {
     everything.insert(everything.end(), s.slices.begin(), s.slices.end());
-    s.tagged = DicomPhaseKey::assign(s.slices).key != "none";
+    s.own = DicomPhaseKey::assign(s.slices);
+    s.tagged = s.own.key != "none";
     if (s.tagged) tagged.insert(tagged.end(), s.slices.begin(), s.slices.end());
   }
   DicomPhaseAssignment joint = DicomPhaseKey::assign(everything);
@@ -68,12 +70,11 @@ void labelSeries(std::vector<Series>& series) {
   const Vec3 normal = normalized(cross(series.front().slices.front()->rowDirection,
                                        series.front().slices.front()->columnDirection));
   for (Series& s : series) {
-    const DicomPhaseAssignment own = DicomPhaseKey::assign(s.slices);
     for (std::size_t i = 0; i < s.slices.size(); ++i) {
       const DicomSlice* p = s.slices[i];
       const auto it = percent.find(p);
       const std::string l =
-          !s.tagged ? kUntagged : label(it != percent.end() ? it->second : own.slicePercent[i]);
+          !s.tagged ? kUntagged : label(it != percent.end() ? it->second : s.own.slicePercent[i]);
       const double d = dot(p->position, normal);
       s.positions[l].push_back(d);
       s.all.push_back(d);
@@ -143,9 +144,8 @@ std::size_t phaseCount(const Slices& slices, std::string& key) {
   return phases.size();
 }
 
-DicomCandidate candidateOf(const std::vector<const Series*>& members, std::size_t stack) {
+DicomCandidate candidateOf(const std::vector<const Series*>& members) {
   DicomCandidate c;
-  c.stack = stack;
   for (const Series* s : members) {
     c.slices.insert(c.slices.end(), s->slices.begin(), s->slices.end());
     c.series.push_back(s->slices.front());
@@ -158,7 +158,7 @@ DicomCandidate candidateOf(const std::vector<const Series*>& members, std::size_
 }
 
 // The stack's series, greedily, into candidates none of whose series conflict.
-std::vector<DicomCandidate> splitStack(const Slices& stack, std::size_t index) {
+std::vector<DicomCandidate> splitStack(const Slices& stack) {
   const std::vector<Series> series = seriesOf(stack);
   std::vector<std::vector<const Series*>> groups;
   for (const Series& s : series) {
@@ -172,7 +172,7 @@ std::vector<DicomCandidate> splitStack(const Slices& stack, std::size_t index) {
       fits->push_back(&s);
   }
   std::vector<DicomCandidate> out;
-  for (const auto& group : groups) out.push_back(candidateOf(group, index));
+  for (const auto& group : groups) out.push_back(candidateOf(group));
   return out;
 }
 
@@ -212,8 +212,8 @@ DicomCandidateChoice DicomCandidates::find(const std::vector<const DicomSlice*>&
   DicomCandidateChoice choice;
   const std::vector<Slices> stacks = groupStacks(slices);
   choice.stacks = stacks.size();
-  for (std::size_t k = 0; k < stacks.size(); ++k)
-    for (DicomCandidate& c : splitStack(stacks[k], k)) choice.candidates.push_back(std::move(c));
+  for (const Slices& stack : stacks)
+    for (DicomCandidate& c : splitStack(stack)) choice.candidates.push_back(std::move(c));
   std::stable_sort(choice.candidates.begin(), choice.candidates.end(),
                    [](const DicomCandidate& a, const DicomCandidate& b) {
                      auto rank = [](const DicomCandidate& c) {

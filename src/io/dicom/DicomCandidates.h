@@ -20,7 +20,6 @@ namespace cardio {
 struct DicomCandidate {
   std::vector<const DicomSlice*> slices;
   std::vector<const DicomSlice*> series;  // one plane of each series, by SeriesNumber
-  std::size_t stack = 0;                  // which stack (same geometry) it came from
   std::size_t phases = 0;                 // distinct phases its phase key finds
   std::string key;                        // that key ("none": no phase tag, one phase)
 };
