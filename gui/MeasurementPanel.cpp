@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 #include "Layout.h"
-#include "core/mpr/Reslicer.h"
 #include "core/TextFormat.h"
 
 namespace cardio {
@@ -35,26 +34,14 @@ void MeasurementPanel::updateRoi(const Measurement& m, const Layout& layout,
                                  const PhaseSeries& series) {
   const MprView* view = layout.view(m.view);
   if (!view && !layout.views().empty()) view = layout.views().front().get();
-  const std::size_t shown = view ? view->shownPhase() : 0;
-  const std::size_t phase = std::min(m.phase.value_or(shown), series.size() - 1);
+  const std::size_t phase = roiPhase(m, view ? view->shownPhase() : 0);
   Entry& e = stats_[m.id];
-  if (view && phase == shown && view->hu().pixelCount() > 0) {
-    try {  // the image on screen, when its plane holds the ROI
-      e.stats = roiStatistics(m, view->plane(), view->hu());
-      e.phase = phase;
-      e.fromView = true;
-      return;
-    } catch (const std::invalid_argument&) {
-      // not in the view's plane now: a plane of its own
-    }
-  }
-  if (!e.fromView && e.revision == set_.revision() && e.phase == phase) return;
-  const Vec3& s = series.geometry().spacing;
-  const ReslicePlane plane = roiPlane(m, std::min({s[0], s[1], s[2]}));
-  e.stats = roiStatistics(m, plane, Reslicer().reslice(series.phase(phase).volume, plane));
+  if (e.computed && e.revision == set_.revision() && e.phase == phase) return;
+  e.stats =
+      phase < series.size() ? roiHuStatistics(m, series.phase(phase).volume) : RoiStatistics{};
   e.phase = phase;
-  e.fromView = false;
   e.revision = set_.revision();
+  e.computed = true;
 }
 
 const RoiStatistics* MeasurementPanel::statistics(int id) const {
@@ -81,15 +68,17 @@ std::string MeasurementPanel::label(const Measurement& m) const {
   return "";
 }
 
+std::string MeasurementPanel::roiText(const Measurement& m) const {
+  const auto it = stats_.find(m.id);
+  if (it == stats_.end()) return formatNumbers("area %.1f mm\xc2\xb2", roiAreaMm2(m));
+  return roiStatisticsText(m, it->second.stats, it->second.phase);
+}
+
 void MeasurementPanel::printSummary(std::ostream& out) const {
   for (const Measurement& m : set_.all()) {
     out << "measurement: #" << m.id << " " << measurementKindName(m.kind) << " ";
     if (isRoi(m.kind)) {
-      const RoiStatistics* s = statistics(m.id);
-      out << "area " << roiAreaMm2(m) << " mm2";
-      if (s && s->pixels)
-        out << " mean " << s->meanHu << " sd " << s->sdHu << " min " << s->minHu << " max "
-            << s->maxHu << " HU over " << s->pixels << " pixels";
+      out << roiText(m);
     } else if (m.kind == MeasurementKind::Distance) {
       out << distanceMm(m) << " mm";
     } else if (m.kind == MeasurementKind::Angle) {
@@ -186,7 +175,7 @@ void MeasurementPanel::drawList() {
   for (const Measurement& m : set_.all()) {
     std::string value;
     try {
-      value = label(m);
+      value = isRoi(m.kind) ? roiText(m) : label(m);
     } catch (const std::invalid_argument& e) {
       value = e.what();
     }

@@ -2,12 +2,11 @@
 // The measurements' ImGui panel (docs/MEASUREMENTS.md): the tool (none, distance, angle,
 // ellipse, polygon, point with its text), whether a new measurement belongs to the phase shown
 // or to all phases, and the list with each one's value; select, edit the selected one's text,
-// delete, undo, redo. ROI
-// statistics follow the timeline: each frame they are taken from the HU image its view shows
-// now (the phase or cardiac time shown, its slab); when that view's plane does not hold the ROI
-// (scrolled or tilted away), or the ROI belongs to another phase than the one shown, from a thin
-// plane through the ROI resliced from the ROI's phase (or the phase shown), cached until the
-// measurement or the phase changes.
+// delete, undo, redo. ROI statistics are core's roiHuStatistics, the numbers `report` prints:
+// a thin plane on the voxel grid through the ROI's own phase (an all-phases ROI: the phase the
+// views show, the nearest one while they interpolate in time), never the image on screen (a
+// slab, a blend of two phases, zoomed pixels). They follow the timeline: recomputed when the
+// measurement or that phase changes.
 #include <cstdint>
 #include <map>
 #include <ostream>
@@ -33,21 +32,23 @@ class MeasurementPanel {
   // d distance, a angle, e ellipse, p polygon, t point, n none. GLFW key codes; true if taken.
   bool key(int key, int mods);
 
-  // The value shown on the views and in the list: "23.4 mm", "47.1°", "mean 412.3 ± 15.1 HU,
-  // 78.5 mm²" (the ROI's own area, roiAreaMm2; area only until the statistics are known), the
-  // point's text.
+  // The value shown on the views: "23.4 mm", "47.1°", "mean 412.3 ± 15.1 HU, 78.5 mm²" (the
+  // ROI's own area, roiAreaMm2; area only until the statistics are known), the point's text.
   std::string label(const Measurement& m) const;
+  // An ROI's line in the list and the summary: roiStatisticsText, as the report's cell.
+  std::string roiText(const Measurement& m) const;
   // The ROI statistics shown for measurement `id`, nullptr when none (not an ROI, no image yet).
   const RoiStatistics* statistics(int id) const;
-  // One line per measurement: "measurement: #1 distance 23.4 mm, all phases, view axial".
+  // One line per measurement: "measurement: #1 distance 23.4 mm, all phases, view axial";
+  // an ROI's value is roiText.
   void printSummary(std::ostream& out) const;
 
  private:
   struct Entry {
     RoiStatistics stats;
-    std::size_t phase = 0;
-    bool fromView = false;
-    std::uint64_t revision = 0;  // the set's, for the resliced ones
+    std::size_t phase = 0;       // the phase they were taken at
+    std::uint64_t revision = 0;  // the set's when they were taken
+    bool computed = false;
   };
   void updateRoi(const Measurement& m, const Layout& layout, const PhaseSeries& series);
   void drawList();

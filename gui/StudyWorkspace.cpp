@@ -59,6 +59,7 @@ StudyWorkspace::~StudyWorkspace() = default;
 
 void StudyWorkspace::restore(CineClock& clock, CineClock::Clock::time_point now) {
   if (file_.empty()) return;
+  identity_ = StudyIdentity::of(scene_.series());
   autosave_ = std::make_unique<WorkspaceAutosave>(file_);
   if (!std::filesystem::exists(file_)) {
     std::cout << "workspace: " << file_.string() << " (new)\n";
@@ -73,8 +74,7 @@ void StudyWorkspace::restore(CineClock& clock, CineClock::Clock::time_point now)
                  "(NAME.broken-TIME) before the first save\n";
     return;
   }
-  if (ws.study != study_)
-    std::cerr << "view: workspace " << file_.string() << " was saved for " << ws.study << "\n";
+  if (!belongsHere(ws)) return;
   try {
     layout_.apply(toLayout(ws));
   } catch (const std::invalid_argument& e) {
@@ -87,6 +87,22 @@ void StudyWorkspace::restore(CineClock& clock, CineClock::Clock::time_point now)
   autosave_->markSaved(ws);
   std::cout << "workspace: restored " << file_.string() << " (" << ws.measurements.size()
             << " measurements)\n";
+}
+
+bool StudyWorkspace::belongsHere(const Workspace& ws) {
+  const std::string why = ws.mismatch(identity_);
+  if (why.empty()) return true;
+  std::cerr << "view: workspace " << file_.string() << " not restored: " << why << "\n";
+  try {
+    const auto aside = WorkspaceFile::moveAside(file_, ws.identity ? "other-study" : "unverified");
+    std::cerr << "view: it is kept aside, unchanged, as " << aside.string()
+              << "; starting a fresh workspace\n";
+  } catch (const WorkspaceError& e) {
+    // It stays where it is, and this session saves nothing over it.
+    std::cerr << "view: " << e.what() << "\nview: this session's workspace is not saved\n";
+    autosave_.reset();
+  }
+  return false;
 }
 
 void StudyWorkspace::applyScene(const Workspace& ws) {
@@ -119,6 +135,7 @@ void StudyWorkspace::applyCine(const Workspace& ws, CineClock& clock,
 Workspace StudyWorkspace::capture(const CineClock& clock, CineClock::Clock::time_point now) {
   Workspace ws;
   ws.study = study_;
+  ws.identity = identity_;
   fromLayout(layout_.state(), ws);
   ws.transferFunction = scene_.transferFunction();
   vtkCamera* camera = scene_.renderer()->GetActiveCamera();
@@ -126,7 +143,9 @@ Workspace StudyWorkspace::capture(const CineClock& clock, CineClock::Clock::time
                               vec3(camera->GetViewUp()), camera->GetViewAngle()};
   ws.playing = !clock.paused();
   if (clock.paused()) {
-    pausedPhase_ = clock.phaseIndex(now);
+    // The phase the views show (the nearest one while they interpolate in time): the one an
+    // all-phases ROI's statistics are taken at, here and in `report`.
+    pausedPhase_ = scene_.shownPhase();
     pausedTime_ = clock.cardiacFraction(now);
   }
   ws.phase = pausedPhase_;

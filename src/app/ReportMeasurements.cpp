@@ -1,9 +1,7 @@
 #include "ReportMeasurements.h"
 
 #include <algorithm>
-#include <cstdio>
 
-#include "core/mpr/Reslicer.h"
 #include "core/TextFormat.h"
 #include "core/analysis/RoiStatistics.h"
 
@@ -12,22 +10,13 @@ namespace {
 
 std::string phaseText(std::size_t phase) { return "phase " + std::to_string(phase); }
 
-// The statistics of an ROI at `phase` (see the header's rule), as one cell.
-std::string roiValue(const Measurement& m, const PhaseSeries& series, std::size_t phase,
-                     bool shownPhase) {
-  const std::string area = formatNumbers("area %.1f mm\xc2\xb2", roiAreaMm2(m));
+// The statistics of an ROI at `phase` (core/analysis/RoiStatistics: the panel's numbers), as one
+// cell.
+std::string roiValue(const Measurement& m, const PhaseSeries& series, std::size_t phase) {
   if (phase >= series.size())
-    return area + "; " + phaseText(phase) + " is not in this study (" +
-           std::to_string(series.size()) + " phases): no statistics";
-  const Vec3& s = series.geometry().spacing;
-  const ReslicePlane plane = roiPlane(m, std::min({s[0], s[1], s[2]}));
-  const RoiStatistics r =
-      roiStatistics(m, plane, Reslicer().reslice(series.phase(phase).volume, plane));
-  if (r.pixels == 0) return area + "; outside the volume: no statistics";
-  return formatNumbers("mean %.1f \xc2\xb1 %.1f HU, ", r.meanHu, r.sdHu) +
-         formatNumbers("min %.1f HU, max %.1f HU, ", r.minHu, r.maxHu) + area + " (" +
-         std::to_string(r.pixels) + " pixels at " + phaseText(phase) +
-         (shownPhase ? ", the phase shown)" : ")");
+    return formatNumbers("area %.1f mm\xc2\xb2", roiAreaMm2(m)) + "; " + phaseText(phase) +
+           " is not in this study (" + std::to_string(series.size()) + " phases): no statistics";
+  return roiStatisticsText(m, roiHuStatistics(m, series.phase(phase).volume), phase);
 }
 
 std::string value(const Measurement& m, const PhaseSeries& series, std::size_t shown) {
@@ -40,7 +29,7 @@ std::string value(const Measurement& m, const PhaseSeries& series, std::size_t s
       return formatNumbers("(%.1f, %.1f, %.1f) mm", m.points[0][0], m.points[0][1], m.points[0][2]);
     case MeasurementKind::Ellipse:
     case MeasurementKind::Polygon:
-      return roiValue(m, series, m.phase.value_or(shown), !m.phase);
+      return roiValue(m, series, roiPhase(m, shown));
   }
   return "";
 }
@@ -54,6 +43,12 @@ void addMeasurements(const Workspace& workspace, const PhaseSeries& series,
     report.measurementNote += ": no measurements";
     return;
   }
+  if (std::any_of(workspace.measurements.begin(), workspace.measurements.end(),
+                  [](const Measurement& m) { return isRoi(m.kind); }))
+    report.measurementNote +=
+        " (ROI statistics as the viewer's measurement panel lists them: a thin plane on the "
+        "voxel grid, trilinear, in the ROI's own phase, or for an all-phases ROI the phase "
+        "shown)";
   report.measurementHeader = {"#", "kind", "value", "phase", "view", "text"};
   for (const Measurement& m : workspace.measurements)
     report.measurementRows.push_back(

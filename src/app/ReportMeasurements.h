@@ -2,12 +2,11 @@
 // The measurements section of `cardio4d report` (io/export/StudyReport): a workspace's measurements
 // with their values, and the ROI statistics computed from the study.
 //
-// The phase rule: an ROI's statistics are taken from the study at the measurement's own phase,
-// and for an all-phases ROI at the phase the workspace was showing (Workspace::phase), as the
-// viewer's measurement panel lists them then. They are computed as that panel does when no view
-// shows the ROI's plane: core/analysis/RoiStatistics over roiPlane(roi, the smallest voxel
-// spacing), resliced (trilinear, thin) through that phase's volume. A phase the study does not have
-// gets the reason instead of numbers.
+// The ROI statistics are core/analysis/RoiStatistics's roiHuStatistics, the numbers and text the
+// viewer's measurement panel shows: a thin plane through the ROI on the voxel grid (trilinear;
+// an ROI on a voxel plane counts the voxels whose centres lie inside it), in the volume of the
+// measurement's own phase, and for an all-phases ROI of the phase the workspace was showing
+// (Workspace::phase). A phase the study does not have gets the reason instead of numbers.
 #include <string>
 
 #include "core/PhaseSeries.h"

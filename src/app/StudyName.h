@@ -1,7 +1,9 @@
 #pragma once
-// What a study's workspace belongs to (core/workspace/Workspace::study,
-// WorkspaceFile::defaultPath): the phantom spec as given, else the input's absolute path, so `view`
-// and `report` find the same workspace for one study.
+// Where a study's workspace is kept (WorkspaceFile::defaultPath) and what it was opened from
+// (Workspace::study): the phantom spec as given, else the input's absolute path, so `view` and
+// `report` find the same workspace file for one input. Whether that file is this study's is
+// decided by its identity (core/workspace/StudyIdentity), never by this name: another patient
+// imported into the same folder has the same name.
 #include <string>
 
 namespace cardio {

@@ -2,11 +2,21 @@
 // A 4D cardiac series: N volumes of identical geometry, each at its position in the R-R interval
 // (paper 3.6: ten phases equally spaced over one cardiac cycle).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Volume.h"
 
 namespace cardio {
+
+// The DICOM identifiers of the study a series came from (DicomSeriesReader, kept by the 4D
+// folder's manifest); all empty for a series that never was DICOM.
+struct DicomUids {
+  std::string study;                // StudyInstanceUID
+  std::vector<std::string> series;  // SeriesInstanceUIDs of the phases, sorted, unique
+  std::string frameOfReference;     // FrameOfReferenceUID
+  bool empty() const { return study.empty() && series.empty() && frameOfReference.empty(); }
+};
 
 struct CardiacPhase {
   Volume volume;
@@ -34,10 +44,13 @@ class PhaseSeries {
     double weight;
   };
   Bracket bracket(double fraction) const;
+  const DicomUids& dicomUids() const { return dicomUids_; }
+  void setDicomUids(DicomUids uids) { dicomUids_ = std::move(uids); }
 
  private:
   double rrIntervalMs_;
   std::vector<CardiacPhase> phases_;
+  DicomUids dicomUids_;
 };
 
 }  // namespace cardio

@@ -1,7 +1,8 @@
 // `cardio4d report` end to end: the HTML carries the EF `cardio4d function --json` computes, its
 // embedded pictures decode as PNG of the asked size, DICOM studies show their patient fields,
 // a study without a chamber gets the reason instead of numbers, and a workspace's measurements
-// are listed with their values and the ROI statistics core computes. Needs an X display.
+// are listed with their values and the ROI statistics of the voxels inside each ROI (counted
+// here from the voxels, not by the code under test). Needs an X display.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,8 +18,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/phantom/HeartPhantom.h"
-#include "core/mpr/Reslicer.h"
-#include "core/analysis/RoiStatistics.h"
 #include "core/workspace/Workspace.h"
 #include "io/export/ImageFile.h"
 #include "io/export/WorkspaceFile.h"
@@ -193,28 +192,76 @@ Workspace smallWorkspace(const Vec3& c) {
   return ws;
 }
 
-// The ROI's statistics as core computes them: RoiStatistics on roiPlane at the smallest spacing
-// through the phase's volume.
-RoiStatistics coreStatistics(const Measurement& roi, const PhaseSeries& series, std::size_t k) {
-  const Vec3& s = series.geometry().spacing;
-  const ReslicePlane plane = roiPlane(roi, std::min({s[0], s[1], s[2]}));
-  return roiStatistics(roi, plane, Reslicer().reslice(series.phase(k).volume, plane));
+// What the report must give for an axial ellipse ROI on voxel plane `k` of phase `phase`,
+// found here without the code under test: the voxels whose centres lie inside the ellipse
+// (u^2 + v^2 <= 1 over its semi-axes), their own HU, population SD.
+struct VoxelsInside {
+  std::size_t count = 0;
+  double mean = 0, sd = 0, min = 0, max = 0;
+};
+
+VoxelsInside voxelsInside(const Measurement& roi, const PhaseSeries& series, std::size_t phase,
+                          int k) {
+  const Volume& v = series.phase(phase).volume;
+  const VolumeGeometry& g = v.geometry();
+  const Vec3 c = roi.points[0];
+  const Vec3 a{roi.points[1][0] - c[0], roi.points[1][1] - c[1], 0};
+  const Vec3 b{roi.points[2][0] - c[0], roi.points[2][1] - c[1], 0};
+  std::vector<double> values;
+  for (int j = 0; j < g.dimensions[1]; ++j)
+    for (int i = 0; i < g.dimensions[0]; ++i) {
+      // The phantom's grid is axis-aligned: centre = origin + index * spacing.
+      const double x = g.origin[0] + i * g.spacing[0] - c[0];
+      const double y = g.origin[1] + j * g.spacing[1] - c[1];
+      const double u = (x * a[0] + y * a[1]) / (a[0] * a[0] + a[1] * a[1]);
+      const double w = (x * b[0] + y * b[1]) / (b[0] * b[0] + b[1] * b[1]);
+      if (u * u + w * w <= 1) values.push_back(v.at(i, j, k));
+    }
+  VoxelsInside e;
+  e.count = values.size();
+  if (values.empty()) return e;
+  e.min = *std::min_element(values.begin(), values.end());
+  e.max = *std::max_element(values.begin(), values.end());
+  for (double x : values) e.mean += x / values.size();
+  for (double x : values) e.sd += (x - e.mean) * (x - e.mean) / values.size();
+  e.sd = std::sqrt(e.sd);
+  return e;
 }
 
-std::string roiText(const RoiStatistics& r) {
-  char text[160];
-  std::snprintf(text, sizeof text, "mean %.1f \xc2\xb1 %.1f HU, min %.1f HU, max %.1f HU", r.meanHu,
-                r.sdHu, r.minHu, r.maxHu);
-  return text;
+// The report's cell for an ROI, "mean M ± S HU, min A HU, max B HU, area X mm² (N pixels at
+// phase K...)", against the voxels: each number within the 0.05 HU of its one decimal.
+void expectCell(const std::string& page, const VoxelsInside& e, std::size_t phase,
+                const std::string& rowTail) {
+  const std::string tail = " pixels at phase " + std::to_string(phase) + rowTail;
+  const std::size_t end = page.find(tail);
+  ASSERT_NE(end, std::string::npos) << tail;
+  const std::size_t start = page.rfind("<td>mean ", end);
+  ASSERT_NE(start, std::string::npos);
+  double mean, sd, min, max, area;
+  std::size_t count;
+  ASSERT_EQ(std::sscanf(page.c_str() + start,
+                        "<td>mean %lf \xc2\xb1 %lf HU, min %lf HU, max %lf HU, area %lf mm\xc2\xb2 "
+                        "(%zu pixels",
+                        &mean, &sd, &min, &max, &area, &count),
+            6)
+      << page.substr(start, end - start);
+  EXPECT_EQ(count, e.count);
+  EXPECT_NEAR(mean, e.mean, 0.05 + 1e-9);
+  EXPECT_NEAR(sd, e.sd, 0.05 + 1e-9);
+  EXPECT_NEAR(min, e.min, 0.05 + 1e-9);
+  EXPECT_NEAR(max, e.max, 0.05 + 1e-9);
+  EXPECT_NEAR(area, M_PI * 21.3 * 13.9, 0.05 + 1e-9);  // the ROI's own area, not the voxels'
 }
 
-TEST(CliReport, ListsTheWorkspaceMeasurementsWithCoreRoiStatistics) {
+TEST(CliReport, ListsTheWorkspaceMeasurementsWithTheVoxelsInsideEachRoi) {
   NEED_DISPLAY();
   TempDir dir("report");
   const PhaseSeries series = HeartPhantom(PhantomOptions::parse(kSmall)).generate();
   const auto& n = series.geometry().dimensions;
-  const Vec3 c = series.geometry().voxelToWorld({(n[0] - 1) / 2.0, (n[1] - 1) / 2.0, n[2] / 3.0});
-  const Workspace ws = smallWorkspace(c);
+  const int k = n[2] / 3;  // the ROIs lie on this voxel plane
+  const Vec3 c = series.geometry().voxelToWorld({(n[0] - 1) / 2.0, (n[1] - 1) / 2.0, double(k)});
+  Workspace ws = smallWorkspace(c);
+  ws.identity = StudyIdentity::of(series);
   const std::string file = dir.file("ws.json"), html = dir.file("r.html");
   WorkspaceFile::save(file, ws);
   const CliRun run = cardio4d(
@@ -228,19 +275,12 @@ TEST(CliReport, ListsTheWorkspaceMeasurementsWithCoreRoiStatistics) {
   EXPECT_NE(page.find("<td>angle</td><td>90.0\xc2\xb0</td><td>all phases</td>"), std::string::npos);
   EXPECT_NE(page.find("<td>apex &lt;check&gt;</td>"), std::string::npos);  // escaped
   // The phase-1 ROI at phase 1, the all-phases one at the workspace's shown phase 2.
-  const RoiStatistics at1 = coreStatistics(ws.measurements[3], series, 1);
-  const RoiStatistics at2 = coreStatistics(ws.measurements[4], series, 2);
-  ASSERT_GT(at1.pixels, 50u);
-  EXPECT_GT(std::abs(at1.meanHu - at2.meanHu), 0.1);  // the heart moved: the rule matters
-  const std::string area = "area " + fixed1(M_PI * 21.3 * 13.9) + " mm\xc2\xb2 (";
-  EXPECT_NE(page.find(roiText(at1) + ", " + area + std::to_string(at1.pixels) +
-                      " pixels at phase 1)</td><td>phase 1</td>"),
-            std::string::npos)
-      << roiText(at1);
-  EXPECT_NE(page.find(roiText(at2) + ", " + area + std::to_string(at2.pixels) +
-                      " pixels at phase 2, the phase shown)</td><td>all phases</td>"),
-            std::string::npos)
-      << roiText(at2);
+  const VoxelsInside at1 = voxelsInside(ws.measurements[3], series, 1, k);
+  const VoxelsInside at2 = voxelsInside(ws.measurements[4], series, 2, k);
+  ASSERT_GT(at1.count, 50u);
+  EXPECT_GT(std::abs(at1.mean - at2.mean), 0.1);  // the heart moved: the rule matters
+  expectCell(page, at1, 1, ")</td><td>phase 1</td>");
+  expectCell(page, at2, 2, ", the phase shown)</td><td>all phases</td>");
 }
 
 TEST(CliReport, UsesTheStudysOwnWorkspaceAndSaysWhich) {
@@ -256,7 +296,9 @@ TEST(CliReport, UsesTheStudysOwnWorkspaceAndSaysWhich) {
   // The study's own, under this test's XDG_STATE_HOME (CliRun), as `view` keeps it.
   const fs::path own = dir.path() / "state" / "cardio4d" / "workspaces" /
                        WorkspaceFile::defaultPath(kSmall).filename();
-  WorkspaceFile::save(own, smallWorkspace({1, 2, 3}));
+  Workspace ws = smallWorkspace({1, 2, 3});
+  ws.identity = StudyIdentity::of(HeartPhantom(PhantomOptions::parse(kSmall)).generate());
+  WorkspaceFile::save(own, ws);
   const CliRun run = cardio4d(args, dir);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.err.find("report: measurements from the study's default workspace " + own.string()),

@@ -2,8 +2,9 @@
 // in the axial view (a distance dragged; an angle, a polygon and a point clicked) land on the
 // world points that the view's documented pixel mapping gives for the script's coordinates, are
 // saved in the study's workspace under the test's XDG_STATE_HOME and come back bit-exactly when
-// the window is reopened with --workspace; ROI statistics follow the phase shown; a truncated
-// workspace is reported and copied aside byte-identical before anything is saved over it.
+// the window is reopened with --workspace; ROI statistics follow the phase shown and are the
+// numbers `report` prints, counted here from the voxels; a truncated workspace is reported and
+// copied aside byte-identical before anything is saved over it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/phantom/HeartPhantom.h"
-#include "core/mpr/Reslicer.h"
-#include "core/analysis/RoiStatistics.h"
 #include "io/export/WorkspaceFile.h"
 #include "support/CliRun.h"
 #include "support/TempDir.h"
@@ -130,64 +129,151 @@ TEST(ViewMeasurements, MeasurementsMadeByScriptComeBackAfterReopening) {
   EXPECT_EQ(WorkspaceFile::load(copy).measurements, ws.measurements);  // bit-exact
 }
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
+// A workspace of kStudy with the cine paused at cardiac time `time`, the crosshair (where the
+// views' planes cross) at `crosshair` and the axial view as `axial` says: what the window opens
+// on, whatever the speed of the machine.
+Workspace pausedAt(double time, const Vec3& crosshair, const WorkspaceViewState& axial) {
+  Workspace ws;
+  ws.study = kStudy;
+  ws.identity = StudyIdentity::of(HeartPhantom(PhantomOptions::parse(kStudy)).generate());
+  ws.crosshair = crosshair;
+  ws.views = {axial};
+  ws.cardiacTime = time;
+  ws.playing = false;
+  return ws;
 }
 
-ReslicePlane planeOf(const nlohmann::json& view) {
-  const auto& p = view["plane"];
-  return ReslicePlane(p["centre"].get<Vec3>(), p["right"].get<Vec3>(), p["up"].get<Vec3>(),
-                      p["spacing"], p["spacing"], p["width"], p["height"]);
-}
-
-// The ROI statistics the window listed on closing, and how many pixels they took.
-struct Listed {
-  double mean = 0, sd = 0;
+// The HU statistics an axial ellipse ROI must have on phase `phase`, counted here from the
+// voxels: the voxel columns whose centres' projections onto the ROI's plane lie inside the
+// ellipse, each at the ROI's height, linear between the two voxel planes around it (on a voxel
+// plane: the voxel itself). Population SD.
+struct Expected {
   std::size_t pixels = 0;
+  double mean = 0, sd = 0, min = 1e9, max = -1e9;
 };
 
-Listed listedRoi(const std::string& out) {
-  Listed l;
-  // The panel's line on closing: "measurement: #1 ellipse area ... mean M sd S ...".
-  const std::size_t at = out.find(" mean ", out.find("measurement: #"));
-  EXPECT_NE(at, std::string::npos) << out;
-  if (at == std::string::npos) return l;
-  std::sscanf(out.c_str() + at, " mean %lf sd %lf min %*f max %*f HU over %zu pixels", &l.mean,
-              &l.sd, &l.pixels);
-  return l;
+Expected voxelsInside(const Measurement& roi, const Volume& v) {
+  const VolumeGeometry& g = v.geometry();  // axis-aligned: centre = origin + index * spacing
+  const Vec3& c = roi.points[0];
+  const double ax = roi.points[1][0] - c[0], ay = roi.points[1][1] - c[1];
+  const double bx = roi.points[2][0] - c[0], by = roi.points[2][1] - c[1];
+  const double z = (c[2] - g.origin[2]) / g.spacing[2];
+  const int k0 = static_cast<int>(std::floor(z));
+  const double f = z - k0;
+  std::vector<double> values;
+  for (int j = 0; j < g.dimensions[1]; ++j)
+    for (int i = 0; i < g.dimensions[0]; ++i) {
+      const double x = g.origin[0] + i * g.spacing[0] - c[0];
+      const double y = g.origin[1] + j * g.spacing[1] - c[1];
+      const double u = (x * ax + y * ay) / (ax * ax + ay * ay);
+      const double w = (x * bx + y * by) / (bx * bx + by * by);
+      if (u * u + w * w > 1) continue;
+      const double upper = f > 0 ? v.at(i, j, k0 + 1) : 0.0;
+      values.push_back((1 - f) * v.at(i, j, k0) + f * upper);
+    }
+  Expected e;
+  e.pixels = values.size();
+  for (double x : values) {
+    e.mean += x / values.size();
+    e.min = std::min(e.min, x);
+    e.max = std::max(e.max, x);
+  }
+  for (double x : values) e.sd += (x - e.mean) * (x - e.mean) / values.size();
+  e.sd = std::sqrt(e.sd);
+  return e;
 }
 
+// An ROI's statistics as printed (the panel's summary line, the report's cell): "mean M ± S
+// HU, min A HU, max B HU, area X mm² (N pixels at phase K...".
+struct Printed {
+  std::string text;  // from "mean" to the closing parenthesis
+  double mean = 0, sd = 0, min = 0, max = 0;
+  std::size_t pixels = 0, phase = 0;
+};
+
+Printed printedAfter(const std::string& text, const std::string& marker) {
+  Printed p;
+  const std::size_t at = text.find(marker);
+  EXPECT_NE(at, std::string::npos) << marker << " in\n" << text;
+  if (at == std::string::npos) return p;
+  const std::size_t start = text.find("mean ", at);
+  p.text = text.substr(start, text.find(')', start) + 1 - start);
+  EXPECT_EQ(
+      std::sscanf(p.text.c_str(),
+                  "mean %lf \xc2\xb1 %lf HU, min %lf HU, max %lf HU, area %*f mm\xc2\xb2 (%zu "
+                  "pixels at phase %zu",
+                  &p.mean, &p.sd, &p.min, &p.max, &p.pixels, &p.phase),
+      6)
+      << p.text;
+  return p;
+}
+
+void expectNumbers(const Printed& p, const Expected& e, std::size_t phase) {
+  EXPECT_EQ(p.phase, phase) << p.text;
+  EXPECT_EQ(p.pixels, e.pixels) << p.text;
+  ASSERT_GT(e.pixels, 10u);
+  // Printed with one decimal: within half of it.
+  EXPECT_NEAR(p.mean, e.mean, 0.05 + 1e-9) << p.text;
+  EXPECT_NEAR(p.sd, e.sd, 0.05 + 1e-9) << p.text;
+  EXPECT_NEAR(p.min, e.min, 0.05 + 1e-9) << p.text;
+  EXPECT_NEAR(p.max, e.max, 0.05 + 1e-9) << p.text;
+}
+
+// The cine starts paused at phase 0 (a saved workspace, not a wall-clock wait: the phase a
+// timed pause lands on depends on how fast the machine draws, which made this test flaky); an
+// all-phases ellipse is drawn, the window reopened and stepped to phase 1.
 TEST(ViewMeasurements, RoiStatisticsFollowThePhaseShown) {
   if (!haveDisplay()) GTEST_SKIP() << "needs an X display (xvfb-run)";
   TempDir dir("measure");
-  // Pause the cine, draw an all-phases ellipse in the axial view; reopen, step to the next phase.
-  write(dir.file("draw.txt"), "wait 200\nkey space\nkey e\ndrag 200 150 240 175\nwait 300\n");
+  const PhaseSeries series = HeartPhantom(PhantomOptions::parse(kStudy)).generate();
+  const Vec3 onVoxelPlane = series.geometry().voxelToWorld({23.5, 23.5, 20});
+  WorkspaceFile::save(dir.file("ws.json"), pausedAt(0, onVoxelPlane, {"axial", 0, "thin", 1}));
+  write(dir.file("draw.txt"), "wait 200\nkey e\ndrag 200 150 240 175\nwait 300\n");
   write(dir.file("step.txt"), "wait 200\nkey right\nwait 300\n");
   const std::string view = std::string("view ") + kStudy + kWindow + " --workspace '" +
-                           dir.file("ws.json") + "' --state-json '" + dir.file("state.json") +
-                           "' --script '";
-  const PhaseSeries series = HeartPhantom(PhantomOptions::parse(kStudy)).generate();
-  std::vector<Listed> seen;
+                           dir.file("ws.json") + "' --script '";
+  std::vector<Printed> seen;
   for (const char* script : {"draw.txt", "step.txt"}) {
     const CliRun run = cardio4d(view + dir.file(script) + "'", dir);
     ASSERT_EQ(run.status, 0) << run.err;
-    // Recomputed here from the phantom at the cardiac time the window was paused at, on the
-    // axial plane it showed.
     const Workspace ws = WorkspaceFile::load(dir.file("ws.json"));
     ASSERT_EQ(ws.measurements.size(), 1u);
-    ASSERT_FALSE(ws.playing);
-    const ReslicePlane plane = planeOf(readJson(dir.file("state.json"))["views"][0]);
-    const RoiStatistics expected =
-        roiStatistics(ws.measurements[0], plane, Reslicer().reslice(series, ws.cardiacTime, plane));
-    const Listed listed = listedRoi(run.out);
-    EXPECT_EQ(listed.pixels, expected.pixels);
-    EXPECT_NEAR(listed.mean, expected.meanHu, 1e-5 * std::abs(expected.meanHu));  // 6 digits
-    EXPECT_NEAR(listed.sd, expected.sdHu, 1e-5 * expected.sdHu);
-    seen.push_back(listed);
+    ASSERT_FALSE(ws.measurements[0].phase);  // all phases
+    const std::size_t phase = seen.size();   // 0, then stepped to 1
+    seen.push_back(printedAfter(run.out, "measurement: #1 ellipse "));
+    expectNumbers(seen.back(), voxelsInside(ws.measurements[0], series.phase(phase).volume), phase);
   }
   EXPECT_EQ(seen[0].pixels, seen[1].pixels);              // the same ROI...
   EXPECT_GT(std::abs(seen[0].mean - seen[1].mean), 5.0);  // ...over a heart that has moved
+}
+
+// One ROI, one number: the axial view shows a 7 mm MIP slab, zoomed, between two phases (the
+// cine paused at 30 % R-R, phases at 0 and 50 %); the panel still lists the thin-plane
+// statistics of the nearest phase (1) on the voxel grid, and `report` prints the same text.
+TEST(ViewMeasurements, ThePanelAndTheReportGiveOneRoiTheSameNumbers) {
+  if (!haveDisplay()) GTEST_SKIP() << "needs an X display (xvfb-run)";
+  TempDir dir("measure");
+  const PhaseSeries series = HeartPhantom(PhantomOptions::parse(kStudy)).generate();
+  const Vec3 betweenPlanes = series.geometry().voxelToWorld({23.5, 23.5, 20.5});
+  WorkspaceFile::save(dir.file("ws.json"), pausedAt(0.3, betweenPlanes, {"axial", 7, "mip", 1.7}));
+  write(dir.file("draw.txt"), "wait 200\nkey e\ndrag 200 150 240 175\nwait 300\n");
+  const CliRun run = cardio4d(std::string("view ") + kStudy + kWindow + " --workspace '" +
+                                  dir.file("ws.json") + "' --script '" + dir.file("draw.txt") + "'",
+                              dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Workspace ws = WorkspaceFile::load(dir.file("ws.json"));
+  ASSERT_EQ(ws.measurements.size(), 1u);
+  EXPECT_EQ(ws.views[0].mode, "mip");
+  const Printed panel = printedAfter(run.out, "measurement: #1 ellipse ");
+  expectNumbers(panel, voxelsInside(ws.measurements[0], series.phase(1).volume), 1);
+
+  const CliRun report =
+      cardio4d(std::string("report ") + kStudy + " --out " + dir.file("r.html") +
+                   " --size 32x32 --mapper softrc --workspace " + dir.file("ws.json"),
+               dir);
+  ASSERT_EQ(report.status, 0) << report.err;
+  const Printed cell = printedAfter(slurp(dir.file("r.html")), "<td>ellipse</td><td>");
+  EXPECT_EQ(cell.text, panel.text);
 }
 
 TEST(ViewMeasurements, ATruncatedWorkspaceIsReportedAndCopiedAsideUntouched) {

@@ -228,6 +228,72 @@ TEST(RoiStatistics, APlaneOfItsOwnHoldsAndCoversAnObliqueRoi) {
   EXPECT_THROW(roiPlane(e, 0), std::invalid_argument);
 }
 
+// The one definition (roiHuStatistics, the panel's and the report's): an axial ROI is taken on
+// the voxel grid, so on a voxel plane it is exactly the voxels whose centres lie inside it and
+// between two planes each voxel column linear in z; the sides are 0.8 and 0.6 mm here.
+TEST(RoiStatistics, OnTheVoxelGridTheRoiHoldsItsVoxels) {
+  const Volume v = patternVolume();
+  const Vec3 c{-3.37, 0.91, v.geometry().voxelToWorld({0, 0, 4})[2]};
+  const double a = 7.3, b = 4.1;
+  const auto inEllipse = [&](const Vec3& p) {
+    return std::pow((p[0] - c[0]) / a, 2) + std::pow((p[1] - c[1]) / b, 2) <= 1;
+  };
+  const RoiStatistics on = roiHuStatistics(ellipse(c, a, b), v);
+  expectSame(on, voxelsInside(v, 4, inEllipse));
+  EXPECT_DOUBLE_EQ(on.areaMm2, on.pixels * 0.8 * 0.6);
+
+  const Vec3 up{c[0], c[1], c[2] + 0.3 * 1.5};  // 0.3 of the way to plane 5
+  Expected between;
+  for (int j = 0; j < 37; ++j)
+    for (int i = 0; i < 41; ++i)
+      if (inEllipse(v.geometry().voxelToWorld({double(i), double(j), 4})))
+        between.values.push_back(0.7 * v.at(i, j, 4) + 0.3 * v.at(i, j, 5));
+  const RoiStatistics off = roiHuStatistics(ellipse(up, a, b), v);
+  EXPECT_EQ(off.pixels, between.values.size());
+  // Interpolated HU are kept as float (SliceImage): 2^-24 of 1500 HU, 1e-4.
+  EXPECT_NEAR(off.meanHu, between.mean(), 1e-4);
+  EXPECT_NEAR(off.sdHu, between.sd(), 1e-4);
+
+  const ReslicePlane grid = roiPlane(ellipse(up, a, b), v.geometry());
+  EXPECT_EQ(grid.spacingX(), 0.8);
+  EXPECT_EQ(grid.spacingY(), 0.6);
+  EXPECT_EQ(roiPhase(ellipse(c, a, b), 3), 3u);  // all phases: the one shown
+  Measurement own = ellipse(c, a, b);
+  own.phase = 1;
+  EXPECT_EQ(roiPhase(own, 3), 1u);
+}
+
+TEST(RoiStatistics, AnObliqueRoiTakesASquareGridAtTheSmallestSpacing) {
+  const Volume v = patternVolume();
+  Measurement tilted = ellipse({1.3, -0.7, 6.0}, 5, 3);
+  tilted.points[2][2] += 1.0;  // the second semi-axis climbs (still perpendicular): oblique
+  const ReslicePlane plane = roiPlane(tilted, v.geometry());
+  EXPECT_EQ(plane.spacingX(), 0.6);
+  EXPECT_EQ(plane.spacingY(), 0.6);
+  const RoiStatistics s = roiHuStatistics(tilted, v);
+  const RoiStatistics same = roiStatistics(tilted, plane, Reslicer().reslice(v, plane));
+  EXPECT_EQ(s.pixels, same.pixels);
+  EXPECT_EQ(s.meanHu, same.meanHu);
+}
+
+TEST(RoiStatistics, OneTextForThePanelAndTheReport) {
+  RoiStatistics s;
+  s.meanHu = 412.34;
+  s.sdHu = 15.06;
+  s.minHu = 380;
+  s.maxHu = 450.25;
+  s.pixels = 52;
+  Measurement m = ellipse({0, 0, 0}, 5, 2);
+  EXPECT_EQ(roiStatisticsText(m, s, 3),
+            "mean 412.3 \xc2\xb1 15.1 HU, min 380.0 HU, max 450.2 HU, area 31.4 mm\xc2\xb2 (52 "
+            "pixels at phase 3, the phase shown)");
+  m.phase = 3;
+  EXPECT_EQ(roiStatisticsText(m, s, 3).substr(roiStatisticsText(m, s, 3).size() - 22),
+            "(52 pixels at phase 3)");
+  EXPECT_EQ(roiStatisticsText(m, RoiStatistics{}, 3),
+            "area 31.4 mm\xc2\xb2; outside the volume: no statistics");
+}
+
 TEST(RoiStatistics, PhantomBloodPoolIsTheBloodHu) {
   // Without noise the LV cavity is pure blood: a small ROI deep inside it reads exactly the
   // phantom's left-heart blood HU with no spread, on a trilinear axial plane.

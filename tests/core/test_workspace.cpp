@@ -16,6 +16,13 @@ namespace {
 Workspace awkward() {
   Workspace ws;
   ws.study = "/data/ct 4d/ünïcode \"quoted\"";
+  StudyIdentity id;
+  id.studyUid = "1.2.840.1";
+  id.seriesUids = {"1.2.840.1.1", "1.2.840.1.2"};
+  id.geometry = "48x48x48 voxels";
+  id.geometryHash = 0xfedcba9876543210ull;
+  id.contentHash = 0x0123456789abcdefull;
+  ws.identity = id;
   ws.layout = "1x3";
   ws.maximised = "coronal";
   ws.crosshair = {0.1 + 0.2, 1.0 / 3, -4.9406564584124654e-324};
@@ -115,9 +122,35 @@ TEST(Workspace, WrongFieldsAreNamed) {
   expectRefused([](J& j) { j["measurements"]["items"][1]["id"] = 3; }, "measurements.items[1].id",
                 "appears twice");
   expectRefused([](J& j) { j["measurements"]["next_id"] = 5; }, "measurements.next_id");
-  expectRefused([](J& j) { j["version"] = 2; }, "version", "this build reads version 1");
+  expectRefused([](J& j) { j["version"] = 3; }, "version", "this build reads versions 1 to 2");
+  expectRefused([](J& j) { j["identity"]["content_hash"] = "0123"; }, "identity.content_hash",
+                "not 16 lower-case hex digits");
+  expectRefused([](J& j) { j["identity"]["content_hash_method"] = "md5"; },
+                "identity.content_hash_method", "md5");
+  expectRefused([](J& j) { j["identity"].erase("geometry_hash"); }, "identity.geometry_hash",
+                "is missing");
+  expectRefused([](J& j) { j["identity"]["series_uids"][0] = 7; }, "identity.series_uids");
   expectRefused([](J& j) { j["format"] = "something-else"; }, "format");
   expectRefused([](J& j) { j = J::array(); }, "", "not a JSON object");
+}
+
+// A version 1 file (before identities) still loads, with no identity, and is then not taken for
+// any study; a version 2 one is taken only for the study it names.
+TEST(Workspace, AVersionOneFileLoadsWithoutIdentityAndMatchesNoStudy) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(awkward().toJson());
+  j["version"] = 1;
+  j.erase("identity");
+  const Workspace old = Workspace::fromJson(j.dump());
+  EXPECT_FALSE(old.identity);
+  EXPECT_EQ(old.measurements, awkward().measurements);
+  const StudyIdentity id = *awkward().identity;
+  EXPECT_NE(old.mismatch(id).find("cannot be verified"), std::string::npos) << old.mismatch(id);
+  EXPECT_EQ(awkward().mismatch(id), "");
+  StudyIdentity other = id;
+  other.contentHash ^= 1;
+  EXPECT_NE(awkward().mismatch(other).find("another study: the voxel content differs"),
+            std::string::npos)
+      << awkward().mismatch(other);
 }
 
 TEST(Workspace, TruncatedOrNonJsonTextIsRefused) {

@@ -127,6 +127,24 @@ TEST(SeriesFile, ManifestListsPhasesInOrder) {
   EXPECT_LT(text.find("phase_00.mha"), text.find("phase_02.mha")) << text;
 }
 
+// The DICOM study's identifiers travel with an imported folder (core/workspace/StudyIdentity
+// reads them there); a folder of no DICOM study has none and writes no "dicom" block.
+TEST(SeriesFile, ManifestKeepsTheDicomUids) {
+  TempDir dir;
+  PhaseSeries s = threePhases();
+  SeriesFile::writeFolder(s, dir.file("plain"));
+  EXPECT_TRUE(SeriesFile::readFolder(dir.file("plain")).dicomUids().empty());
+  std::ifstream plain(dir.file("plain/manifest.json"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(plain)), {}).find("dicom"),
+            std::string::npos);
+  s.setDicomUids({"1.2.3", {"1.2.3.1", "1.2.3.2"}, "1.2.3.9"});
+  SeriesFile::writeFolder(s, dir.file("dicom"));
+  const DicomUids back = SeriesFile::readFolder(dir.file("dicom")).dicomUids();
+  EXPECT_EQ(back.study, "1.2.3");
+  EXPECT_EQ(back.series, (std::vector<std::string>{"1.2.3.1", "1.2.3.2"}));
+  EXPECT_EQ(back.frameOfReference, "1.2.3.9");
+}
+
 TEST(SeriesFile, FourDimensionalNrrdWithoutTimingIsEquallySpaced) {
   TempDir dir;
   const VolumeGeometry g = obliqueGeometry();
@@ -210,7 +228,11 @@ INSTANTIATE_TEST_SUITE_P(
         ManifestCase{"OutOfRange",
                      kHead + R"("phases":[{"file":"phase_00.mha","rr_percent":100}]})",
                      "outside [0, 100)"},
-        ManifestCase{"NoPhases", kHead + R"("phases":[]})", "non-empty"}),
+        ManifestCase{"NoPhases", kHead + R"("phases":[]})", "non-empty"},
+        ManifestCase{"DicomUidNotText",
+                     kHead + R"("dicom":{"study_uid":7},"phases":[{"file":"phase_00.mha",)" +
+                         R"("rr_percent":0}]})",
+                     "\"study_uid\" must be a string"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SeriesFileErrors, PhaseOfAnotherGeometryNamesItsFile) {

@@ -78,6 +78,52 @@ TEST(WorkspaceFile, ThePreviousGoodFileIsKeptAsBackup) {
   EXPECT_EQ(entries, 2);
 }
 
+// The files NAME.TAG-* beside `file` (without the .bak ones).
+std::vector<fs::path> setAsideAs(const fs::path& file, const std::string& tag) {
+  std::vector<fs::path> found;
+  for (const auto& e : fs::directory_iterator(file.parent_path()))
+    if (e.path().filename().string().rfind(file.filename().string() + "." + tag + "-", 0) == 0 &&
+        e.path().extension() != ".bak")
+      found.push_back(e.path());
+  return found;
+}
+
+StudyIdentity identity(std::uint64_t content) {
+  StudyIdentity id;
+  id.geometry = "64x64x64 voxels";
+  id.geometryHash = 42;
+  id.contentHash = content;
+  return id;
+}
+
+// Another study's workspace (or one of no known study) at the path never becomes the backup of
+// the new one: it moves aside whole, its own backup with it; the same study's does.
+TEST(WorkspaceFile, AnotherStudysFileIsMovedAsideNeverMadeTheBackup) {
+  TempDir dir("ws");
+  const fs::path file = dir.path() / "study.json";
+  Workspace a = withDistance(1), a2 = withDistance(2), b = withDistance(3);
+  a.identity = a2.identity = identity(7);
+  b.identity = identity(8);
+  WorkspaceFile::save(file, a);
+  WorkspaceFile::save(file, a2);  // a becomes the backup: the same study
+  EXPECT_EQ(WorkspaceFile::load(WorkspaceFile::backupPath(file)), a);
+  const std::string a2Bytes = slurp(file.string());
+  WorkspaceFile::save(file, b);
+  const std::vector<fs::path> moved = setAsideAs(file, "other-study");
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(slurp(moved[0].string()), a2Bytes);  // unchanged
+  EXPECT_EQ(WorkspaceFile::load(WorkspaceFile::backupPath(moved[0])), a);
+  EXPECT_FALSE(fs::exists(WorkspaceFile::backupPath(file)));  // b has no backup of a's
+  EXPECT_EQ(WorkspaceFile::load(file), b);
+
+  Workspace legacy = withDistance(4);  // no identity: an older cardio4d's
+  write(file, legacy.toJson());
+  WorkspaceFile::save(file, b);
+  ASSERT_EQ(setAsideAs(file, "unverified").size(), 1u);
+  EXPECT_EQ(WorkspaceFile::load(setAsideAs(file, "unverified")[0]), legacy);
+  EXPECT_EQ(WorkspaceFile::load(file), b);
+}
+
 TEST(WorkspaceFile, TruncatedFileIsRefusedAndLeftByteIdentical) {
   TempDir dir("ws");
   const fs::path file = dir.file("study.json");

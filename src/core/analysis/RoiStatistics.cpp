@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/Vec3.h"
+#include "core/TextFormat.h"
+#include "core/mpr/Reslicer.h"
 
 namespace cardio {
 namespace {
@@ -113,6 +115,40 @@ RoiStatistics polygonStatistics(const Measurement& roi, const ReslicePlane& plan
   return accumulate(hu, plane, box, [&](int x, int y) { return insidePolygon(v, x, y); });
 }
 
+Vec3 roiCentre(const Measurement& roi) {
+  if (roi.kind == MeasurementKind::Ellipse) return roi.points[0];
+  Vec3 centre{0, 0, 0};
+  for (const Vec3& p : roi.points) centre = add(centre, scale(p, 1.0 / roi.points.size()));
+  return centre;
+}
+
+// Half the ROI's extent along unit axis `axis` from `centre`, in mm.
+double halfExtent(const Measurement& roi, const Vec3& centre, const Vec3& axis) {
+  if (roi.kind == MeasurementKind::Ellipse)
+    return std::hypot(dot(sub(roi.points[1], roi.points[0]), axis),
+                      dot(sub(roi.points[2], roi.points[0]), axis)) +
+           std::abs(dot(sub(roi.points[0], centre), axis));
+  double h = 0;
+  for (const Vec3& p : roi.points) h = std::max(h, std::abs(dot(sub(p, centre), axis)));
+  return h;
+}
+
+Vec3 column(const VolumeGeometry& g, int axis) {
+  return {g.direction[0][axis], g.direction[1][axis], g.direction[2][axis]};
+}
+
+// The voxel axis the ROI's normal runs along, or -1 (oblique, or the axes not orthogonal).
+int normalAxis(const Measurement& roi, const VolumeGeometry& g) {
+  const Vec3 n = roiNormal(roi);
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 a = column(g, (k + 1) % 3), b = column(g, (k + 2) % 3), c = column(g, k);
+    const bool orthogonal =
+        std::abs(dot(a, b)) < 1e-6 && std::abs(dot(a, c)) < 1e-6 && std::abs(dot(b, c)) < 1e-6;
+    if (orthogonal && std::abs(dot(n, c)) >= 1 - 1e-6) return k;
+  }
+  return -1;
+}
+
 }  // namespace
 
 RoiStatistics roiStatistics(const Measurement& roi, const ReslicePlane& plane,
@@ -131,6 +167,49 @@ RoiStatistics roiStatistics(const Measurement& roi, const ReslicePlane& plane,
                                               : polygonStatistics(roi, plane, hu);
 }
 
+ReslicePlane roiPlane(const Measurement& roi, const VolumeGeometry& geometry) {
+  if (!isRoi(roi.kind))
+    throw std::invalid_argument("a plane through a " + measurementKindName(roi.kind) +
+                                " measurement");
+  validateMeasurement(roi);
+  const int k = normalAxis(roi, geometry);
+  const Vec3& s = geometry.spacing;
+  if (k < 0) return roiPlane(roi, std::min({s[0], s[1], s[2]}));
+  const int a = std::min((k + 1) % 3, (k + 2) % 3), b = std::max((k + 1) % 3, (k + 2) % 3);
+  const Vec3 centre = roiCentre(roi), n = column(geometry, k);
+  // The voxel centre nearest the ROI's centre in the plane's two axes, moved along the normal
+  // into the ROI's plane: every pixel centre is then a voxel centre's projection.
+  Vec3 ijk = geometry.worldToVoxel(centre);
+  ijk[a] = std::round(ijk[a]);
+  ijk[b] = std::round(ijk[b]);
+  const Vec3 q = geometry.voxelToWorld(ijk);
+  const Vec3 onPlane = add(q, scale(n, dot(sub(centre, q), n)));
+  const Vec3 right = column(geometry, a), up = column(geometry, b);
+  // Odd sides, two pixels of margin past the ROI (and the half pixel the centre moved).
+  auto side = [&](const Vec3& axis, double spacing) {
+    return 2 * static_cast<int>(std::ceil(halfExtent(roi, onPlane, axis) / spacing)) + 5;
+  };
+  return ReslicePlane(onPlane, right, up, s[a], s[b], side(right, s[a]), side(up, s[b]));
+}
+
+RoiStatistics roiHuStatistics(const Measurement& roi, const Volume& volume) {
+  const ReslicePlane plane = roiPlane(roi, volume.geometry());
+  return roiStatistics(roi, plane, Reslicer().reslice(volume, plane));
+}
+
+std::string roiStatisticsText(const Measurement& roi, const RoiStatistics& r, std::size_t phase) {
+  const std::string area = formatNumbers("area %.1f mm\xc2\xb2", roiAreaMm2(roi));
+  if (r.pixels == 0) return area + "; outside the volume: no statistics";
+  return formatNumbers("mean %.1f \xc2\xb1 %.1f HU, ", r.meanHu, r.sdHu) +
+         formatNumbers("min %.1f HU, max %.1f HU, ", r.minHu, r.maxHu) + area + " (" +
+         std::to_string(r.pixels) + " pixels at phase " + std::to_string(phase) +
+         (roi.phase ? ")" : ", the phase shown)");
+}
+
+std::size_t roiPhase(const Measurement& roi, std::size_t shownPhase) {
+  return roi.phase.value_or(shownPhase);
+}
+
 ReslicePlane roiPlane(const Measurement& roi, double spacingMm) {
   if (!isRoi(roi.kind))
     throw std::invalid_argument("a plane through a " + measurementKindName(roi.kind) +
@@ -138,12 +217,7 @@ ReslicePlane roiPlane(const Measurement& roi, double spacingMm) {
   validateMeasurement(roi);
   if (!(spacingMm > 0)) throw std::invalid_argument("ROI plane: the spacing must be positive");
   const Vec3 n = roiNormal(roi);
-  Vec3 centre = roi.points[0];
-  if (roi.kind == MeasurementKind::Polygon) {
-    centre = {0, 0, 0};
-    for (const Vec3& p : roi.points)
-      for (int i = 0; i < 3; ++i) centre[i] += p[i] / roi.points.size();
-  }
+  const Vec3 centre = roiCentre(roi);
   Vec3 right = sub(roi.points[1], roi.points[0]);
   const double along = dot(right, n);
   for (int i = 0; i < 3; ++i) right[i] -= along * n[i];
@@ -152,8 +226,7 @@ ReslicePlane roiPlane(const Measurement& roi, double spacingMm) {
     radius = std::max(radius, std::sqrt(dot(sub(p, centre), sub(p, centre))));
   // Odd, so the centre is a pixel centre; two pixels of margin past the farthest point.
   const int side = 2 * static_cast<int>(std::ceil(radius / spacingMm)) + 5;
-  const Vec3 up{n[1] * right[2] - n[2] * right[1], n[2] * right[0] - n[0] * right[2],
-                n[0] * right[1] - n[1] * right[0]};
+  const Vec3 up = cross(n, right);
   return ReslicePlane(centre, right, up, spacingMm, spacingMm, side, side);
 }
 

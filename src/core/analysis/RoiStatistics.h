@@ -14,7 +14,9 @@
 // the outline: |areaMm2 - A| <= 2 P d + pi d² (P the perimeter), since only pixels that the
 // outline crosses can be counted wrongly and all of them lie in that band.
 #include <cstddef>
+#include <string>
 
+#include "core/Volume.h"
 #include "core/workspace/Measurement.h"
 #include "core/mpr/ReslicePlane.h"
 #include "core/mpr/SliceImage.h"
@@ -32,10 +34,34 @@ struct RoiStatistics {
 RoiStatistics roiStatistics(const Measurement& roi, const ReslicePlane& plane,
                             const SliceImage& hu);
 
-// A square plane through the ROI that covers it, at `spacingMm` (for statistics when no view
-// shows the ROI's plane): centred on the ellipse's centre or the polygon's vertex mean, `right`
-// along the first semi-axis or the first edge, normal the ROI's. Throws std::invalid_argument
-// for an invalid ROI or a spacing that is not positive.
+// A square plane through the ROI that covers it, at `spacingMm`: centred on the ellipse's
+// centre or the polygon's vertex mean, `right` along the first semi-axis or the first edge,
+// normal the ROI's. Throws std::invalid_argument for an invalid ROI or a spacing that is not
+// positive.
 ReslicePlane roiPlane(const Measurement& roi, double spacingMm);
+
+// The plane an ROI's HU statistics are taken on, for a volume of `geometry`:
+//   the ROI parallel to a voxel plane (its normal along a voxel axis within |cos| 1 - 1e-6, the
+//   axes orthogonal): the voxel grid itself, pixel centres at the voxel centres' projections onto
+//   the ROI's plane, the two in-plane voxel spacings (an ROI on a voxel plane then counts the
+//   voxels whose centres lie inside it, with their own HU);
+//   any other ROI: roiPlane(roi, the smallest voxel spacing).
+// Throws std::invalid_argument for an invalid ROI.
+ReslicePlane roiPlane(const Measurement& roi, const VolumeGeometry& geometry);
+
+// THE HU statistics of an ROI: what the measurement panel, the report and the SR give. Over
+// roiPlane(roi, volume's geometry), resliced thin and trilinear (core/mpr/Reslicer) through
+// `volume`: the volume of the ROI's own phase (an all-phases ROI: roiPhase). Never the image on
+// screen, which may be a slab, a blend of two phases or zoomed pixels.
+RoiStatistics roiHuStatistics(const Measurement& roi, const Volume& volume);
+// The one text of those statistics (the report's cell, the panel's list and its summary):
+// "mean 412.3 ± 15.1 HU, min 380.0 HU, max 450.0 HU, area 78.5 mm² (52 pixels at phase 1)",
+// ", the phase shown" added for an all-phases ROI; the area is the ROI's own (roiAreaMm2). With
+// no pixel: "area 78.5 mm²; outside the volume: no statistics".
+std::string roiStatisticsText(const Measurement& roi, const RoiStatistics& stats,
+                              std::size_t phase);
+// The phase whose volume roiHuStatistics takes: the ROI's own, or `shownPhase` (the phase the
+// views show: the nearest one while they interpolate in time) for an all-phases ROI.
+std::size_t roiPhase(const Measurement& roi, std::size_t shownPhase);
 
 }  // namespace cardio

@@ -275,6 +275,7 @@ std::string Workspace::toJson() const {
   Json j{{"format", kFormat},
          {"version", kFormatVersion},
          {"study", study},
+         {"identity", identity ? identity->toJson() : Json()},
          {"layout", layoutJson(*this)}};
   j["transfer_function"] = transferFunction ? Json::parse(transferFunction->toJson()) : Json();
   j["camera"] = camera ? Json{{"position", vec3Json(camera->position)},
@@ -299,12 +300,20 @@ Workspace Workspace::fromJson(const std::string& textIn) {
   if (!j.contains("format") || j["format"] != kFormat)
     throw WorkspaceFieldError("format", std::string("is not \"") + kFormat + "\"");
   const long long version = integer(field(j, "", "version"), "version", 0);
-  if (version != kFormatVersion)
+  if (version != 1 && version != kFormatVersion)
     throw WorkspaceFieldError("version", "is " + std::to_string(version) +
-                                             "; this build reads version " +
+                                             "; this build reads versions 1 to " +
                                              std::to_string(kFormatVersion));
   Workspace ws;
   ws.study = text(field(j, "", "study"), "study");
+  const auto identity = j.find("identity");
+  if (version >= 2 && identity != j.end() && !identity->is_null()) {
+    try {
+      ws.identity = StudyIdentity::fromJson(*identity);
+    } catch (const IdentityFieldError& e) {
+      throw WorkspaceFieldError(e.field.empty() ? "identity" : "identity." + e.field, e.problem);
+    }
+  }
   readLayout(field(j, "", "layout"), ws);
   const auto tf = j.find("transfer_function");
   if (tf != j.end() && !tf->is_null()) {
@@ -322,12 +331,21 @@ Workspace Workspace::fromJson(const std::string& textIn) {
   return ws;
 }
 
+std::string Workspace::mismatch(const StudyIdentity& current) const {
+  if (!identity)
+    return "it was saved without a study identity (workspace version 1, by an older cardio4d), "
+           "so it cannot be verified to be this study's";
+  if (const auto d = current.differenceFrom(*identity))
+    return "it belongs to another study: " + d->describe();
+  return "";
+}
+
 bool Workspace::operator==(const Workspace& o) const {
-  return study == o.study && layout == o.layout && maximised == o.maximised &&
-         crosshair == o.crosshair && rotation == o.rotation && window == o.window &&
-         level == o.level && views == o.views && transferFunction == o.transferFunction &&
-         camera == o.camera && phase == o.phase && cardiacTime == o.cardiacTime &&
-         playing == o.playing && measurements == o.measurements &&
+  return study == o.study && identity == o.identity && layout == o.layout &&
+         maximised == o.maximised && crosshair == o.crosshair && rotation == o.rotation &&
+         window == o.window && level == o.level && views == o.views &&
+         transferFunction == o.transferFunction && camera == o.camera && phase == o.phase &&
+         cardiacTime == o.cardiacTime && playing == o.playing && measurements == o.measurements &&
          nextMeasurementId == o.nextMeasurementId;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/workspace/Measurement.h"
+#include "core/workspace/StudyIdentity.h"
 #include "core/raycast/TransferFunction.h"
 #include "core/VolumeGeometry.h"
 
@@ -41,9 +42,13 @@ struct WorkspaceFieldError : std::invalid_argument {
 };
 
 struct Workspace {
-  static constexpr int kFormatVersion = 1;
+  // Version 2 added the identity; version 1 files still load, with no identity.
+  static constexpr int kFormatVersion = 2;
 
-  std::string study;  // what it belongs to (the input's absolute path or the phantom spec)
+  std::string study;  // where it was opened from (the input's absolute path or the phantom spec)
+  // Which study it belongs to (UIDs, geometry and content hashes); nullopt in a version 1 file
+  // or one saved without it: such a workspace cannot be verified to be any study's.
+  std::optional<StudyIdentity> identity;
   // gui/LayoutState
   std::string layout = "2x2";  // "2x2" | "1x3" | "single"
   std::string maximised;       // "" or a view name ("axial", ..., "3d")
@@ -54,9 +59,11 @@ struct Workspace {
   // The scene
   std::optional<TransferFunction> transferFunction;  // nullopt: the view's default
   std::optional<WorkspaceCamera> camera;             // nullopt: the default view
-  std::size_t phase = 0;                             // the phase shown
-  double cardiacTime = 0;                            // R-R fraction shown, [0, 1)
-  bool playing = true;  // the cine plays (false: paused at phase/cardiacTime)
+  // The phase shown (the nearest one while the views interpolate in time): the phase an
+  // all-phases ROI's statistics are taken at (core/analysis/RoiStatistics roiPhase).
+  std::size_t phase = 0;
+  double cardiacTime = 0;  // R-R fraction shown, [0, 1)
+  bool playing = true;     // the cine plays (false: paused at phase/cardiacTime)
   // Measurements (MeasurementSet::all / nextId)
   std::vector<Measurement> measurements;
   int nextMeasurementId = 1;
@@ -66,12 +73,18 @@ struct Workspace {
   // orthonormal (1e-6), a cardiac time outside [0, 1), an invalid measurement (naming it),
   // duplicate measurement ids or nextMeasurementId not above them.
   void validate() const;
-  // JSON text, {"format": "cardio4d-workspace", "version": 1, ...}; validates first.
+  // JSON text, {"format": "cardio4d-workspace", "version": 2, ...}; validates first.
   std::string toJson() const;
   // Throws WorkspaceFieldError naming the field: not JSON (field ""), not a workspace, an
-  // unknown version, a missing field, a wrong type (a null where a number belongs: a NaN
-  // written by another program), then validate().
+  // unknown version (1 and 2 are read), a malformed identity ("identity.content_hash"), a missing
+  // field, a wrong type (a null where a number belongs: a NaN written by another program), then
+  // validate().
   static Workspace fromJson(const std::string& text);
+
+  // Why this workspace must not be restored on `study`, "" when it belongs to it: "it was saved
+  // without a study identity (...): it cannot be verified to be this study's" or "it belongs to
+  // another study: the voxel content differs (...)".
+  std::string mismatch(const StudyIdentity& study) const;
 
   bool operator==(const Workspace& o) const;  // measurements and doubles compared exactly
   bool operator!=(const Workspace& o) const { return !(*this == o); }

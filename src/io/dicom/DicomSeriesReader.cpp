@@ -214,6 +214,15 @@ void readPhases(const std::map<double, std::vector<const DicomSlice*>>& phases,
   if (progress) progress("pixels", stacks.size(), stacks.size());
 }
 
+// The study's identifiers as the series keeps them (core/workspace/StudyIdentity): the series of
+// the phases read (a dropped closing phase's series is not among them).
+DicomUids uidsOf(const DicomImport& out) {
+  std::set<std::string> series;
+  for (const DicomPhaseReport& p : out.phases)
+    series.insert(p.seriesUids.begin(), p.seriesUids.end());
+  return {out.studyUid, {series.begin(), series.end()}, out.frameOfReferenceUid};
+}
+
 }  // namespace
 
 DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOptions& options) {
@@ -241,6 +250,7 @@ DicomImport DicomSeriesReader::read(const std::string& path, const DicomImportOp
   out.frameOfReferenceUid = chosen.front()->frameOfReferenceUid;
   out.transferSyntaxUid = chosen.front()->transferSyntaxUid;
   readPhases(phases, stacks, options.progress, out);
+  out.series.setDicomUids(uidsOf(out));
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace cardio {
@@ -78,6 +79,15 @@ std::string utcStamp() {
   return text;
 }
 
+// "other-study" or "unverified" when `old` is not known to be the study `next` was made for
+// (the file must then not become next's backup), else nullptr. A `next` without an identity
+// (written by a tool or an old build) claims no study.
+const char* otherStudy(const Workspace& old, const Workspace& next) {
+  if (!next.identity) return nullptr;
+  if (!old.identity) return "unverified";
+  return next.identity->differenceFrom(*old.identity) ? "other-study" : nullptr;
+}
+
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : s) {
@@ -119,16 +129,17 @@ void WorkspaceFile::save(const fs::path& file, const Workspace& workspace) {
   if (fs::exists(file, ec)) {
     if (!readAll(file, old)) throw WorkspaceError(file, "cannot read the old file: " + reason());
     if (old == bytes) return;
-    bool good = true;
+    std::optional<Workspace> previous;
     try {
-      Workspace::fromJson(old);
+      previous = Workspace::fromJson(old);
     } catch (const WorkspaceFieldError&) {
-      good = false;
     }
-    if (good)
-      writeAtomically(backupPath(file), old);
-    else
+    if (!previous)
       setAside(file);
+    else if (const char* tag = otherStudy(*previous, workspace))
+      moveAside(file, tag);  // never the backup of another study's workspace
+    else
+      writeAtomically(backupPath(file), old);
   }
   writeAtomically(file, bytes);
 }
@@ -138,15 +149,37 @@ fs::path WorkspaceFile::backupPath(const fs::path& file) {
 }
 
 fs::path WorkspaceFile::setAside(const fs::path& file) {
-  const std::string base = file.filename().string() + ".broken-" + utcStamp();
-  fs::path aside = file.parent_path() / base;
-  for (int n = 2; fs::exists(aside); ++n)
-    aside = file.parent_path() / (base + "-" + std::to_string(n));
+  const fs::path aside = asidePath(file, "broken");
   std::error_code ec;
   fs::copy_file(file, aside, ec);
   if (ec)
     throw WorkspaceError(
         file, "cannot copy the broken file aside to " + aside.string() + ": " + ec.message());
+  return aside;
+}
+
+fs::path WorkspaceFile::moveAside(const fs::path& file, const std::string& tag) {
+  const fs::path aside = asidePath(file, tag);
+  std::error_code ec;
+  fs::rename(file, aside, ec);
+  if (ec)
+    throw WorkspaceError(file, "cannot move it aside to " + aside.string() + ": " + ec.message());
+  const fs::path bak = backupPath(file);
+  if (fs::exists(bak, ec)) {
+    fs::rename(bak, backupPath(aside), ec);
+    if (ec)
+      throw WorkspaceError(file, "moved aside to " + aside.string() + ", but its backup " +
+                                     bak.string() + " could not follow: " + ec.message());
+  }
+  fsyncFolder(file.parent_path());
+  return aside;
+}
+
+fs::path WorkspaceFile::asidePath(const fs::path& file, const std::string& tag) {
+  const std::string base = file.filename().string() + "." + tag + "-" + utcStamp();
+  fs::path aside = file.parent_path() / base;
+  for (int n = 2; fs::exists(aside) || fs::exists(backupPath(aside)); ++n)
+    aside = file.parent_path() / (base + "-" + std::to_string(n));
   return aside;
 }
 

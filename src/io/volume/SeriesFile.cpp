@@ -71,6 +71,33 @@ double manifestInterval(const json& m, const std::string& manifest) {
   return v.get<double>();
 }
 
+// The optional "dicom" block: the identifiers of the DICOM study the folder was imported from.
+DicomUids manifestUids(const json& m, const std::string& manifest) {
+  DicomUids uids;
+  if (!m.contains("dicom")) return uids;
+  auto bad = [&](const std::string& what) {
+    return std::invalid_argument(manifest + ": \"dicom\" " + what);
+  };
+  const json& d = m["dicom"];
+  if (!d.is_object()) throw bad("must be an object");
+  auto text = [&](const char* key) {
+    if (!d.contains(key)) return std::string();
+    if (!d[key].is_string()) throw bad(std::string("field \"") + key + "\" must be a string");
+    return d[key].get<std::string>();
+  };
+  uids.study = text("study_uid");
+  uids.frameOfReference = text("frame_of_reference_uid");
+  if (d.contains("series_uids")) {
+    const json& series = d["series_uids"];
+    if (!series.is_array()) throw bad("field \"series_uids\" must be a list of strings");
+    for (const json& uid : series) {
+      if (!uid.is_string()) throw bad("field \"series_uids\" must be a list of strings");
+      uids.series.push_back(uid.get<std::string>());
+    }
+  }
+  return uids;
+}
+
 std::string phaseFileName(std::size_t k, std::size_t count, VolumeFormat format) {
   const int width = count > 100 ? static_cast<int>(std::to_string(count - 1).size()) : 2;
   char name[32];
@@ -91,6 +118,7 @@ PhaseSeries SeriesFile::readFolder(const std::string& folder, NanPolicy nan) {
   PhaseSeries series(manifestInterval(m, manifest));
   for (const ManifestPhase& p : phases)
     series.add(VolumeFile::readVolume(p.file, nan), p.rrPercent, p.file);
+  series.setDicomUids(manifestUids(m, manifest));
   return series;
 }
 
@@ -122,6 +150,11 @@ std::vector<std::string> SeriesFile::writeFolder(const PhaseSeries& series,
                    {"version", 1},
                    {"rr_interval_ms", series.rrIntervalMs()},
                    {"phases", json::array()}};
+  const DicomUids& uids = series.dicomUids();
+  if (!uids.empty())
+    manifest["dicom"] = {{"study_uid", uids.study},
+                         {"series_uids", uids.series},
+                         {"frame_of_reference_uid", uids.frameOfReference}};
   std::vector<std::string> written;
   for (std::size_t k = 0; k < series.size(); ++k) {
     const std::string name = phaseFileName(k, series.size(), phaseFormat);

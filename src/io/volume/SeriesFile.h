@@ -3,6 +3,8 @@
 //  - a folder with one 3D volume file per phase and manifest.json:
 //    {"format":"cardio4d-series","version":1,"rr_interval_ms":833.3,
 //     "phases":[{"file":"phase_00.mha","rr_percent":0},...]}
+//    and, for a study imported from DICOM, its identifiers (PhaseSeries::dicomUids):
+//     "dicom":{"study_uid":"...","series_uids":["..."],"frame_of_reference_uid":"..."}
 //  - one 4D NRRD or NIfTI file (4th axis = phase; R-R positions equally spaced unless the file
 //    stores them, see VolumeFile);
 //  - one 3D file: a series of one phase at 0 %.
