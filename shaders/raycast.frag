@@ -1,5 +1,6 @@
 // The raycasting loop (paper 3.3 ii-v): one ray per pixel, composited front to back over
-// pre-integrated segments, or the maximum / minimum HU for MIP / MinIP. Premultiplied output:
+// pre-integrated segments, or the maximum / minimum HU for MIP / MinIP (line_extreme.glsl: the
+// exact extreme of the trilinear field along the ray, not of its samples). Premultiplied output:
 // the framebuffer blend (ONE, ONE_MINUS_SRC_ALPHA) adds (1 - A) * background.
 // The mapper compiles one variant per BLEND_MODE (0 composite, 1 maximum, 2 minimum: the order
 // of vtkVolumeMapper's enum), SKIP_EMPTY, SHADING, TWO_PHASES (sampling.glsl) and MULTIRES
@@ -15,6 +16,9 @@
 #include "empty_space.glsl"
 #include "shading.glsl"
 #include "multiresolution.glsl"
+#if BLEND_MODE != 0
+#include "line_extreme.glsl"
+#endif
 
 uniform float stepMm;
 uniform float earlyRayTermination;
@@ -83,17 +87,6 @@ void composite(Ray ray, float j, inout vec4 accumulated) {
   }
 }
 
-float projectedHu(Ray ray, float j, bool maximum) {
-  float extreme = sampleHu(pointAt(ray, ray.tEnter));
-  for (int i = 1;; ++i) {
-    float t = min(regularPoint(ray, i, j), ray.tExit);
-    float hu = sampleHu(pointAt(ray, t));
-    extreme = maximum ? max(extreme, hu) : min(extreme, hu);
-    if (t >= ray.tExit) break;
-  }
-  return extreme;
-}
-
 void main() {
   Ray ray = pixelRay(gl_FragCoord.xy);
   // An empty or zero-length interval is a miss (so a one-voxel-thick box is never hit).
@@ -115,7 +108,9 @@ void main() {
   for (int p = 0; p < count; ++p) {
     ray.tEnter = pieces[p].x;
     ray.tExit = pieces[p].y;
-    float piece = projectedHu(ray, j, BLEND_MODE == 1);
+    // The exact extreme of the trilinear field along the piece, whatever the step.
+    float piece = lineExtreme(ray.origin, ray.direction, ray.tEnter, ray.tExit, BLEND_MODE == 1,
+                              false);
     hu = BLEND_MODE == 1 ? max(hu, piece) : min(hu, piece);
   }
   vec4 pixel = intensityProjectionPixel(hu);

@@ -11,10 +11,40 @@ namespace cardio {
 
 namespace {
 
+nlohmann::json errorJson(const ExtremeError& e) {
+  return {{"pixels", e.pixels},
+          {"below_fraction", e.belowFraction},
+          {"median_deficit_hu", e.medianDeficit},
+          {"max_deficit_hu", e.maxDeficit},
+          {"max_excess_hu", e.maxExcess}};
+}
+
 nlohmann::json rowJson(const MprRecord& r) {
-  return {{"suite", "mpr"},      {"view", r.view}, {"slab", r.slab},
-          {"path", r.path},      {"ms", r.ms},     {"max_abs_hu_vs_vtk", r.maxDiffVsVtk},
-          {"samples", r.samples}};
+  nlohmann::json j = {{"suite", "mpr"},      {"view", r.view},
+                      {"slab", r.slab},      {"path", r.path},
+                      {"ms", r.ms},          {"max_abs_hu_vs_vtk", r.maxDiffVsVtk},
+                      {"samples", r.samples}};
+  if (r.error.pixels) j["vs_field_extreme"] = errorJson(r.error);
+  return j;
+}
+
+nlohmann::json extremeJson(const MprExtremeRecord& r) {
+  return {{"suite", "mpr"},
+          {"extremes", true},
+          {"view", r.view},
+          {"mode", r.mode},
+          {"path", r.path},
+          {"ms", r.ms},
+          {"vs_field_extreme", errorJson(r.error)}};
+}
+
+// "59.0 % short, median 0.30, max 12.1 HU" of an error, "" when none was measured.
+std::string errorText(const ExtremeError& e) {
+  if (!e.pixels) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, "%5.1f %% short, median %.3g, max %.3g HU",
+                100 * e.belowFraction, e.medianDeficit, e.maxDeficit);
+  return text;
 }
 
 nlohmann::json cineJson(const MprCineRecord& r) {
@@ -45,6 +75,7 @@ int runMprBench(const ArgParser& args, bool json) {
   config.repeats = args.integer("repeats", config.repeats);
   config.cineFrames = args.integer("frames", config.cineFrames);
   if (auto phantom = args.value("phantom")) config.cineInput = "phantom:" + *phantom;
+  config.extremes = MprExtremeConfig();
   if (!json)
     std::printf("%-8s %-5s %-11s %8s %8s %16s\n", "view", "slab", "path", "samples", "ms",
                 "max|HU| vs vtk");
@@ -54,8 +85,16 @@ int runMprBench(const ArgParser& args, bool json) {
         if (json)
           std::cout << rowJson(r).dump() << std::endl;
         else
-          std::printf("%-8s %-5s %-11s %8d %8.2f %16.4g\n", r.view.c_str(), r.slab.c_str(),
-                      r.path.c_str(), r.samples, r.ms, r.maxDiffVsVtk);
+          std::printf("%-8s %-5s %-11s %8d %8.2f %16.4g  %s\n", r.view.c_str(), r.slab.c_str(),
+                      r.path.c_str(), r.samples, r.ms, r.maxDiffVsVtk, errorText(r.error).c_str());
+        std::fflush(stdout);
+      },
+      [&](const MprExtremeRecord& r) {
+        if (json)
+          std::cout << extremeJson(r).dump() << std::endl;
+        else
+          std::printf("extremes %-8s %-5s %-11s %8.2f ms  vs the field: %s\n", r.view.c_str(),
+                      r.mode.c_str(), r.path.c_str(), r.ms, errorText(r.error).c_str());
         std::fflush(stdout);
       },
       [&](const MprCineRecord& r) {
@@ -80,6 +119,30 @@ int runMprBench(const ArgParser& args, bool json) {
         ratios[key] = x;
         if (!json) std::printf("%s / vtkImageReslice, %s %s: %.2fx\n", path, view, slab, x);
       }
+  for (const char* view : {"axial", "oblique"}) {
+    for (const char* mode : {"mip", "minip"})
+      for (const char* path : {"cpu", "gpu"}) {
+        const double x = exactOverSampled(result.extremes, view, mode, path);
+        if (x <= 0) continue;
+        ratios[std::string(path) + "_exact_over_sampled_" + view + "_" + mode] = x;
+        if (!json)
+          std::printf("%s exact / sampled, %s %s (1.7 x 1.7 x 2.5 mm): %.2fx the time\n", path,
+                      view, mode, x);
+      }
+    for (const char* path : {"cpu", "gpu"}) {
+      double exact = 0, sampled = 0;
+      for (const MprRecord& r : result.rows)
+        if (r.view == view && r.slab == "mip") {
+          if (r.path == path) exact = r.ms;
+          if (r.path == std::string(path) + "-sampled") sampled = r.ms;
+        }
+      if (exact <= 0 || sampled <= 0) continue;
+      ratios[std::string(path) + "_exact_over_sampled_head_" + view + "_mip"] = exact / sampled;
+      if (!json)
+        std::printf("%s exact / sampled, %s MIP (head CT): %.2fx the time\n", path, view,
+                    exact / sampled);
+    }
+  }
   if (json) std::cout << ratios.dump() << std::endl;
   return 0;
 }

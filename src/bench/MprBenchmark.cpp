@@ -14,6 +14,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "bench/InterleavedTiming.h"
+#include "bench/MprExtremeBenchmark.h"
 #include "core/mpr/ResliceLattice.h"
 #include "core/mpr/Reslicer.h"
 #include "io/volume/SeriesLoader.h"
@@ -114,26 +116,6 @@ ReslicePlane benchPlane(const std::string& view, const VolumeGeometry& g, const 
   return ReslicePlane::oblique(centre, {0.3, 0.2, 1.0}, c.spacingMm, c.size, c.size);
 }
 
-// Median ms of each of `runs`, timed in rounds (one run of each per round, after a warm-up
-// round), so that a change of load on a shared machine falls on all of them alike.
-std::vector<double> interleavedMedians(int repeats,
-                                       const std::vector<std::function<void()>>& runs) {
-  for (const auto& run : runs) run();  // warm-up: first touch, shader compile, texture upload
-  std::vector<std::vector<double>> ms(runs.size());
-  for (int r = 0; r < repeats; ++r)
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const auto t0 = Clock::now();
-      runs[k]();
-      ms[k].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    }
-  std::vector<double> medians;
-  for (auto& m : ms) {
-    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
-    medians.push_back(m[m.size() / 2]);
-  }
-  return medians;
-}
-
 void runStatic(const MprSuiteConfig& config, const Volume& volume, std::vector<MprRecord>& rows,
                const std::function<void(const MprRecord&)>& onRow) {
   // vtkImageReslice as configured by default (optimised for axis-aligned axes) and its general
@@ -162,26 +144,46 @@ void runStatic(const MprSuiteConfig& config, const Volume& volume, std::vector<M
         ResliceLattice::build(volume.geometry(), plane, o.slabMm, o.mode);
     vtk.setup(plane, c.mode, lattice);
     general.setup(plane, c.mode, lattice);
-    const Reslicer cpu(o);
-    if (gpu) gpu->setOptions(o);
-    SliceImage ours, onGpu;
-    std::vector<std::function<void()>> runs = {[&] { vtk.run(); }, [&] { general.run(); },
-                                               [&] { ours = cpu.reslice(volume, plane); }};
-    if (gpu)
-      runs.push_back([&] { onGpu = gpu->reslicePhase(context->window(), *textures, 0, plane); });
+    Reslicer::Options sampled = o;
+    sampled.sampledExtremes = true;
+    // A MIP also by the sampled fold it replaced, timed beside it (docs/MPR.md).
+    const bool mip = c.mode == SlabMode::Mip;
+    std::vector<std::string> paths = {"vtk", "vtk-general", "cpu"};
+    std::vector<SliceImage> images(6);
+    std::vector<std::function<void()>> runs = {
+        [&] { vtk.run(); }, [&] { general.run(); },
+        [&] { images[2] = Reslicer(o).reslice(volume, plane); }};
+    if (gpu) {
+      paths.push_back("gpu");
+      runs.push_back([&] {
+        gpu->setOptions(o);
+        images[3] = gpu->reslicePhase(context->window(), *textures, 0, plane);
+      });
+    }
+    if (mip) {
+      paths.push_back("cpu-sampled");
+      runs.push_back([&] { images[4] = Reslicer(sampled).reslice(volume, plane); });
+    }
+    if (mip && gpu) {
+      paths.push_back("gpu-sampled");
+      runs.push_back([&] {
+        gpu->setOptions(sampled);
+        images[5] = gpu->reslicePhase(context->window(), *textures, 0, plane);
+      });
+    }
     const std::vector<double> ms = interleavedMedians(config.repeats, runs);
-    const SliceImage reference = general.image(plane.width(), plane.height());
-    const SliceImage* images[4] = {nullptr, &reference, &ours, &onGpu};
-    const SliceImage optimised = vtk.image(plane.width(), plane.height());
-    images[0] = &optimised;
-    const char* paths[4] = {"vtk", "vtk-general", "cpu", "gpu"};
+    images[0] = vtk.image(plane.width(), plane.height());
+    images[1] = general.image(plane.width(), plane.height());
+    auto imageOf = [&](const std::string& path) -> const SliceImage& {
+      const char* order[6] = {"vtk", "vtk-general", "cpu", "gpu", "cpu-sampled", "gpu-sampled"};
+      return images[std::find(order, order + 6, path) - order];
+    };
     for (std::size_t k = 0; k < ms.size(); ++k) {
-      const MprRecord r{c.view,
-                        c.slab,
-                        paths[k],
-                        ms[k],
-                        SliceImage::maxAbsDifference(*images[k], reference),
-                        lattice.samples};
+      const SliceImage& image = imageOf(paths[k]);
+      MprRecord r{
+          c.view,          c.slab, paths[k], ms[k], SliceImage::maxAbsDifference(image, images[1]),
+          lattice.samples, {}};
+      if (mip) r.error = extremeError(volume, plane, o.slabMm, true, image, config.errorStride);
       rows.push_back(r);
       onRow(r);
     }
@@ -280,6 +282,7 @@ double cineDifference(const MprSuiteConfig& config, CineViews& views) {
 
 MprSuiteResult runMprSuite(const MprSuiteConfig& config,
                            const std::function<void(const MprRecord&)>& onRow,
+                           const std::function<void(const MprExtremeRecord&)>& onExtreme,
                            const std::function<void(const MprCineRecord&)>& onCine,
                            const std::function<void(const std::string&)>& progress) {
   if (config.size < 8 || config.repeats < 1 || config.cineFrames < 1 || config.threads < 1 ||
@@ -292,6 +295,14 @@ MprSuiteResult runMprSuite(const MprSuiteConfig& config,
     progress("loading " + config.input);
     const PhaseSeries head = loadSeries(config.input);
     runStatic(config, head.phase(0).volume, result.rows, onRow);
+  }
+  if (!config.extremes.input.empty()) {
+    progress("MIP and MinIP: exact against sampled on " + config.extremes.input);
+    MprExtremeConfig extremes = config.extremes;
+    extremes.repeats = config.repeats;
+    extremes.threads = config.threads;
+    extremes.gpu = config.gpu;
+    result.extremes = runMprExtremes(extremes, onExtreme);
   }
   if (!config.cineInput.empty()) {
     progress("loading " + config.cineInput);

@@ -6,10 +6,15 @@
 // by voxel with the image of vtkImageReslice's general path (max |HU| difference). Then the 4D
 // cine: three views (axial, coronal, sagittal) at a cardiac time that advances every frame, the two
 // bracketing phases blended, as frames per second against the rate the heart plays (phases x HR /
-// 60), each path's views compared pixel by pixel with the other's at every frame's time.
+// 60), each path's views compared pixel by pixel with the other's at every frame's time. The MIP
+// rows are timed also by the sampled fold the exact extreme replaced ("cpu-sampled",
+// "gpu-sampled") and checked against brute force (MprExtremeBenchmark), and the MIP / MinIP
+// section on the 1.7 x 1.7 x 2.5 mm phantom (MprExtremeBenchmark) runs between the two.
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "bench/MprExtremeBenchmark.h"
 
 namespace cardio {
 
@@ -21,6 +26,8 @@ struct MprSuiteConfig {
   int repeats = 7;  // timed runs per row (the median is reported)
   int threads = 2;
   bool gpu = true;
+  int errorStride = 16;       // the head CT's MIP rows: every 16th pixel against brute force
+  MprExtremeConfig extremes;  // input "": the section is left out
   std::string cineInput = "phantom:phases=20";  // the 4D series of the cine rows
   int cineFrames = 40;
   double heartRateBpm = 75;
@@ -30,11 +37,12 @@ struct MprRecord {
   std::string view;  // "axial" or "oblique"
   std::string slab;  // "thin", "mip" or "mean"
   // "cpu", "gpu", "vtk" (vtkImageReslice as configured by default, optimised) or "vtk-general"
-  // (its general path, SetOptimization(0))
+  // (its general path, SetOptimization(0)); for MIP also "cpu-sampled" and "gpu-sampled"
   std::string path;
   double ms = 0;
   double maxDiffVsVtk = 0;  // max |HU| against vtkImageReslice's general path
   int samples = 1;          // slab samples per pixel
+  ExtremeError error;       // MIP rows: against brute force (pixels 0 otherwise)
 };
 
 struct MprCineRecord {
@@ -48,12 +56,14 @@ struct MprCineRecord {
 
 struct MprSuiteResult {
   std::vector<MprRecord> rows;
+  std::vector<MprExtremeRecord> extremes;
   std::vector<MprCineRecord> cine;
 };
 
 // Throws std::invalid_argument for a bad configuration, std::runtime_error for a missing GL.
 MprSuiteResult runMprSuite(const MprSuiteConfig& config,
                            const std::function<void(const MprRecord&)>& onRow,
+                           const std::function<void(const MprExtremeRecord&)>& onExtreme,
                            const std::function<void(const MprCineRecord&)>& onCine,
                            const std::function<void(const std::string&)>& progress);
 

@@ -157,6 +157,7 @@ SliceImage GpuReslicer::draw(vtkOpenGLRenderWindow* window, PhaseTextureSet& tex
   p->SetUniformi("samples", lattice.samples);
   p->SetUniformi("slabMode", slabModeIndex(options_.mode));
   p->SetUniformi("nearestVoxel", options_.interpolation == ResliceInterpolation::Nearest);
+  p->SetUniformi("sampledExtremes", options_.sampledExtremes);
   p->SetUniformf("padding", options_.padding);
   quad->Render();
 

@@ -3,7 +3,9 @@
 // size of the plane and read back as HU, sampling the phases a PhaseTextureSet holds resident
 // (one phase, or the two bracketing a cardiac time blended per sample). It walks the same
 // ResliceLattice with the same inside test, interpolation and slab folding as the CPU Reslicer,
-// so the two agree within float rounding (docs/MPR.md states the bound).
+// and MIP / MinIP as the field's exact extreme along the slab (shaders/line_extreme.glsl, the
+// walk of core/mpr/LineExtreme), so the two agree within float rounding (docs/MPR.md states the
+// bound).
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/mpr/LineExtreme.h"
+
 namespace cardio {
 
 namespace {
@@ -32,6 +34,7 @@ struct MultiresRay {
 template <typename Real>
 struct RayKernel {
   const int16_t* voxels;
+  int dims[3];               // voxels per axis
   Real last[3];              // n - 1: the box in index space
   int maxLow[3];             // largest lower corner of a trilinear cell
   std::ptrdiff_t stride[3];  // voxel strides
@@ -191,20 +194,13 @@ struct RayKernel {
     acc[3] = A;
   }
 
-  // Largest (or smallest) trilinear HU over the ray's sample points.
-  Real extremum(const Real* entry, const Real* dir, Real length, Real step, Real jitter,
-                bool maximum) const {
-    Real best = sample(entry);
-    for (long i = 1;; ++i) {
-      Real s = (Real(i - 1) + jitter) * step;
-      const bool lastPoint = !(s < length);
-      if (lastPoint) s = length;
-      const Real p[3] = {entry[0] + dir[0] * s, entry[1] + dir[1] * s, entry[2] + dir[2] * s};
-      const Real v = sample(p);
-      best = maximum ? std::max(best, v) : std::min(best, v);
-      if (lastPoint) break;
-    }
-    return best;
+  // The largest (or smallest) trilinear HU along the ray's piece, exactly: at the cell faces and
+  // where the cubic along each cell peaks (core/mpr/LineExtreme), whatever the step.
+  Real extremum(const Real* entry, const Real* dir, Real length, bool maximum) const {
+    const auto voxel = [this](std::ptrdiff_t o) { return Real(voxels[o]); };
+    return maximum
+               ? lineExtreme<Real, true, false>(dims, stride, entry, dir, Real(0), length, voxel)
+               : lineExtreme<Real, false, false>(dims, stride, entry, dir, Real(0), length, voxel);
   }
 };
 
@@ -296,6 +292,7 @@ void SoftwareRaycaster::renderTiles(const RayCamera& camera, const RaycastSettin
   const std::ptrdiff_t strides[3] = {
       1, g.dimensions[0], static_cast<std::ptrdiff_t>(g.dimensions[0]) * g.dimensions[1]};
   for (int a = 0; a < 3; ++a) {
+    k.dims[a] = g.dimensions[a];
     k.last[a] = Real(g.dimensions[a] - 1);
     k.maxLow[a] = std::max(g.dimensions[a] - 2, 0);
     k.stride[a] = strides[a];
@@ -377,7 +374,7 @@ void SoftwareRaycaster::renderTiles(const RayCamera& camera, const RaycastSettin
                          : std::numeric_limits<double>::infinity();
       for (int p = 0; p < count; ++p) {
         const Real length = entryOf(pieces[p], entry);
-        const double piece = k.extremum(entry, dir, length, Real(stepMm), jitter, maximum);
+        const double piece = k.extremum(entry, dir, length, maximum);
         m = maximum ? std::max(m, piece) : std::min(m, piece);
       }
       const double a = tf_.opacity(m);

@@ -1,7 +1,8 @@
 #pragma once
 // SOFTRC: the CPU raycaster of RENDERING.md (paper 3.2-3.3, eq. 6-8): trilinear samples in index
 // space, pre-integrated (front, back) segments, front-to-back compositing with early ray
-// termination, jittered ray start, min/max-block empty-space skipping, MIP and MinIP, VTK's
+// termination, jittered ray start, min/max-block empty-space skipping, MIP and MinIP (the exact
+// extreme of the trilinear field along each ray, core/mpr/LineExtreme, whatever the step), VTK's
 // cropping regions (cut per ray, as HWRC's shaders/cropping.glsl does), dynamic multiresolution
 // (paper 3.4, as HWRC's shaders/multiresolution.glsl). It is the
 // fallback renderer and, in double precision at 1/16 voxel, the converged reference that every
@@ -45,7 +46,8 @@ struct RaycastSettings {
   // the sample schedule at its entry, like HWRC.
   std::optional<CroppingRegions> cropping;
   // Dynamic multiresolution (paper 3.4, core/raycast/VoiStepPolicy): the VOI in world mm, n and the
-  // context's adjustment; none: every small step. Composite only (MIP / MinIP sample every point).
+  // context's adjustment; none: every small step. Composite only (MIP / MinIP take the exact
+  // extreme along the whole ray).
   std::optional<VoiStepPolicy> multires;
   int threads = 0;  // 0: std::thread::hardware_concurrency()
 

@@ -198,7 +198,25 @@ TEST(Reslicer, NearestTakesTheClosestVoxel) {
     }
 }
 
-// The slabs of `plane` through `v` against the thin slices at the slab's sample depths.
+double largestStep(const Volume& v) {
+  const auto& n = v.dimensions();
+  double g = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (i + 1 < n[0]) g = std::max(g, std::abs(double(v.at(i, j, k)) - v.at(i + 1, j, k)));
+        if (j + 1 < n[1]) g = std::max(g, std::abs(double(v.at(i, j, k)) - v.at(i, j + 1, k)));
+        if (k + 1 < n[2]) g = std::max(g, std::abs(double(v.at(i, j, k)) - v.at(i, j, k + 1)));
+      }
+  return g;
+}
+
+// The slabs of `plane` through `v`: the mean against the thin slices at the slab's sample
+// depths; MIP and MinIP against brute force, the extreme of the trilinear field (this file's
+// own `trilinear`) over 1000 samples per voxel of the pixel's whole segment along the normal.
+// The brute force is below the true maximum by at most sqrt(3) G h / 2 (G the largest step
+// between neighbours, h the sample step in voxels), and the exact MIP must be within that of
+// it and never below it.
 void expectSlabsAreFoldsOfThinSlices(const Volume& v, const ReslicePlane& plane) {
   const double thickness = 4.0;
   // At most half the smallest spacing (0.7 mm) apart: 4 / 0.35 = 11.4 -> 12 gaps, 13 samples.
@@ -225,6 +243,10 @@ void expectSlabsAreFoldsOfThinSlices(const Volume& v, const ReslicePlane& plane)
   const SliceImage minip = Reslicer(o).reslice(v, plane);
   o.mode = SlabMode::Mean;
   const SliceImage mean = Reslicer(o).reslice(v, plane);
+  const int fine = static_cast<int>(std::ceil(thickness / 0.7 * 1000));  // >= 1000 a voxel
+  const double h = thickness / fine / 0.7;  // index-space step, at most
+  const double bound = std::sqrt(3.0) * largestStep(v) * h / 2 + 1e-3;
+  double deficit = 0;  // how far the old sampled fold fell below
   for (int y = 0; y < plane.height(); ++y)
     for (int x = 0; x < plane.width(); ++x) {
       double hi = -1e9, lo = 1e9, sum = 0;
@@ -234,15 +256,28 @@ void expectSlabsAreFoldsOfThinSlices(const Volume& v, const ReslicePlane& plane)
         lo = std::min(lo, double(t.at(x, y)));
         sum += t.at(x, y);
       }
-      ASSERT_NEAR(mip.at(x, y), hi, 1e-3);
-      ASSERT_NEAR(minip.at(x, y), lo, 1e-3);
       ASSERT_NEAR(mean.at(x, y), sum / samples, 1e-3);
+      double bruteHi = -1e9, bruteLo = 1e9;
+      for (int s = 0; s <= fine; ++s) {
+        const double value =
+            trilinear(v, voxelIndex(v.geometry(),
+                                    plane.pixelCentre(x, y, thickness * (double(s) / fine - 0.5))));
+        bruteHi = std::max(bruteHi, value);
+        bruteLo = std::min(bruteLo, value);
+      }
+      ASSERT_GE(mip.at(x, y), bruteHi - 1e-3);
+      ASSERT_LE(mip.at(x, y), bruteHi + bound);
+      ASSERT_LE(minip.at(x, y), bruteLo + 1e-3);
+      ASSERT_GE(minip.at(x, y), bruteLo - bound);
+      deficit = std::max(deficit, bruteHi - hi);
     }
-  // The slab is not a thin slice: the MIP lies above the mid slice somewhere.
+  // The slab is not a thin slice: the MIP lies above the mid slice somewhere; and the lattice's
+  // samples alone would have read below the field's maximum.
   EXPECT_GT(SliceImage::maxAbsDifference(mip, thin[samples / 2]), 100.0);
+  EXPECT_GT(deficit, 1.0);
 }
 
-TEST(Reslicer, SlabsAreTheMaxMinAndMeanOfThinSlicesAcrossThem) {
+TEST(Reslicer, SlabsAreTheFieldsExtremesAndTheMeanOfThinSlices) {
   const Volume oblique = randomVolume(rotation(0.2, -0.3), 9);
   expectSlabsAreFoldsOfThinSlices(
       oblique, ReslicePlane::oblique(oblique.geometry().voxelToWorld({11, 9, 5}), {0.1, 0.4, 1},

@@ -75,22 +75,22 @@ TEST(ExactReference, TheTableSizeIsWhatSeparatedThem) {
               kPreIntegrationSize, rmse, kReferencePreIntegrationSize);
 }
 
-TEST(ExactReference, MipIsAtLeastTheSampledMaximum) {
-  // Bone opacity rises with HU, so the exact maximum along each ray (ends and turning points of
-  // the cubic in every cell) gives at least the opacity of the reference's sampled maximum, and
-  // 1/16 voxel sampling misses little of it.
+TEST(ExactReference, MipIsTheExactMaximumInBoth) {
+  // Both take the exact maximum of the trilinear field along each ray (the ends and turning
+  // points of the cubic in every cell): the exact mapper per cell from its own cubic, the
+  // reference (SOFTRC) through core/mpr/LineExtreme, whatever its step. Bone opacity rises with
+  // HU, so a sampled maximum would show as a lower opacity; the two agree to rounding instead.
   RenderRequest r = request("exact");
   r.blend = BlendMode::Mip;
   const TransferFunction tf = transferFunctionPreset("bone");
   const RgbaImage exact = renderImage(smallPhantom(), tf, r);
   r.mapper = "reference";
   const RgbaImage reference = renderImage(smallPhantom(), tf, r);
-  int brighter = 0;
+  int seen = 0;
   for (int y = 0; y < 100; ++y)
     for (int x = 0; x < 100; ++x) {
-      ASSERT_GE(exact.pixel(x, y)[3], reference.pixel(x, y)[3] - 1e-6f) << x << "," << y;
-      brighter += exact.pixel(x, y)[3] > reference.pixel(x, y)[3];
+      ASSERT_NEAR(exact.pixel(x, y)[3], reference.pixel(x, y)[3], 1e-5) << x << "," << y;
+      seen += exact.pixel(x, y)[3] > 0.01f;
     }
-  EXPECT_GT(brighter, 0);
-  EXPECT_LE(ImageError::footprint(exact, reference).rmse, 0.5);
+  EXPECT_GT(seen, 1000);
 }

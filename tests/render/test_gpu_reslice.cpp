@@ -150,5 +150,108 @@ TEST_F(GpuReslice, PaddingAndTheCardiacTimeMatchTheCpu) {
   compare(plane, o, 0.4);
 }
 
+// A 1.7 x 1.7 x 2.5 mm volume of random HU: an axial 7 mm slab centred on a voxel centre holds
+// three voxel planes, and samples half a voxel apart miss where the field peaks between them.
+Volume anisotropic() {
+  VolumeGeometry g;
+  g.dimensions = {24, 22, 14};
+  g.spacing = {1.7, 1.7, 2.5};
+  g.origin = {-20, -18, 30};
+  Volume v(g);
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<int> hu(-900, 1600);
+  for (std::size_t i = 0; i < v.voxelCount(); ++i) v.data()[i] = static_cast<int16_t>(hu(rng));
+  return v;
+}
+
+// The field along pixel (x, y)'s slab normal, from this test's own trilinear (axis-aligned grid,
+// edges extended): its extreme over 1000 samples per voxel of the slab.
+double bruteSlab(const Volume& v, const ReslicePlane& plane, double slabMm, int x, int y,
+                 bool maximum, int& samples) {
+  const VolumeGeometry& g = v.geometry();
+  samples = static_cast<int>(std::ceil(slabMm / 1.7 * 1000));
+  double best = maximum ? -1e300 : 1e300;
+  for (int s = 0; s <= samples; ++s) {
+    const Vec3 p = plane.pixelCentre(x, y, slabMm * (double(s) / samples - 0.5));
+    double f[3];
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      const double c = std::clamp((p[a] - g.origin[a]) / g.spacing[a], 0.0, g.dimensions[a] - 1.0);
+      lo[a] = std::min(static_cast<int>(c), g.dimensions[a] - 2);
+      hi[a] = lo[a] + 1;
+      f[a] = c - lo[a];
+    }
+    double value = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const int i = corner & 1 ? hi[0] : lo[0], j = corner & 2 ? hi[1] : lo[1],
+                k = corner & 4 ? hi[2] : lo[2];
+      value += v.at(i, j, k) * (corner & 1 ? f[0] : 1 - f[0]) * (corner & 2 ? f[1] : 1 - f[1]) *
+               (corner & 4 ? f[2] : 1 - f[2]);
+    }
+    best = maximum ? std::max(best, value) : std::min(best, value);
+  }
+  return best;
+}
+
+double largestStep(const Volume& v) {
+  const auto& n = v.dimensions();
+  double g = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (i + 1 < n[0]) g = std::max(g, std::abs(double(v.at(i, j, k)) - v.at(i + 1, j, k)));
+        if (j + 1 < n[1]) g = std::max(g, std::abs(double(v.at(i, j, k)) - v.at(i, j + 1, k)));
+        if (k + 1 < n[2]) g = std::max(g, std::abs(double(v.at(i, j, k)) - v.at(i, j, k + 1)));
+      }
+  return g;
+}
+
+// MIP and MinIP slabs, CPU and GLSL, axis-aligned (centred on a voxel centre) and oblique,
+// against brute force: never below it, and above it by at most the brute force's own bound
+// (sqrt(3) G h / 2, h its sample step in voxels) plus float rounding (0.05 HU). The lattice's
+// samples alone (the sampled fold, sampledExtremes) read below at most pixels.
+TEST_F(GpuReslice, MipAndMinIpSlabsAreTheFieldsExtremes) {
+  auto series = std::make_shared<PhaseSeries>();
+  series->add(anisotropic(), 0);
+  PhaseTextureSet textures(series);
+  const Volume& v = series->phase(0).volume;
+  const VolumeGeometry& g = v.geometry();
+  const double bound = std::sqrt(3.0) * largestStep(v);
+  const ReslicePlane planes[] = {
+      ReslicePlane::axial(g.voxelToWorld({11.5, 10.5, 7}), 0.85, 41, 37),
+      ReslicePlane::oblique(g.voxelToWorld({11.5, 10.5, 7}), {0.3, 0.2, 1.0}, 0.85, 33, 31)};
+  for (const ReslicePlane& plane : planes)
+    for (SlabMode mode : {SlabMode::Mip, SlabMode::MinIp}) {
+      Reslicer::Options o;
+      o.mode = mode;
+      o.slabMm = 7.0;
+      gpu_.setOptions(o);
+      const SliceImage onGpu = gpu_.reslicePhase(gl_, textures, 0, plane);
+      const SliceImage onCpu = Reslicer(o).reslice(v, plane);
+      o.sampledExtremes = true;
+      const SliceImage sampled = Reslicer(o).reslice(v, plane);
+      const bool maximum = mode == SlabMode::Mip;
+      int below = 0, pixels = 0;
+      for (int y = 0; y < plane.height(); ++y)
+        for (int x = 0; x < plane.width(); ++x) {
+          ASSERT_TRUE(onCpu.inside(x, y) && onGpu.inside(x, y));
+          int samples;
+          const double brute = bruteSlab(v, plane, 7.0, x, y, maximum, samples);
+          const double slack = bound * (7.0 / 1.7) / samples / 2;
+          for (const SliceImage* image : {&onCpu, &onGpu}) {
+            const double over = maximum ? image->at(x, y) - brute : brute - image->at(x, y);
+            ASSERT_GE(over, -0.05) << plane.describe() << " pixel " << x << "," << y;
+            ASSERT_LE(over, slack + 0.05) << plane.describe() << " pixel " << x << "," << y;
+          }
+          below += (maximum ? brute - sampled.at(x, y) : sampled.at(x, y) - brute) > 0.01;
+          ++pixels;
+        }
+      EXPECT_GT(below, pixels / 4) << plane.describe();
+      std::cerr << slabModeName(mode) << " " << plane.describe() << ": the sampled fold below "
+                << "the field at " << below << " of " << pixels << " pixels\n";
+    }
+  textures.release(window_);
+}
+
 }  // namespace
 }  // namespace cardio

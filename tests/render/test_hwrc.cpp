@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/HwrcTestScene.h"
+#include "render/RayExtremeCheck.h"
 
 namespace cardio {
 namespace {
@@ -162,6 +163,32 @@ TEST(Hwrc, MaximumIntensityProjectionMatchesSoftrc) {
   HwrcScene scene(v, 96, 96);
   scene.mapper()->SetBlendModeToMaximumIntensity();
   expectAgreement(scene, v, cardiacTf(), BlendMode::Mip);
+}
+
+// The GLSL MIP and MinIP (shaders/line_extreme.glsl) against brute force along each ray, as
+// SOFTRC's are: on an anisotropic noise volume where samples miss the peaks. The HU comes back
+// through the classification texture (linear in HU: exact up to its filtering, 0.05 HU here).
+TEST(Hwrc, MipAndMinIpAreTheFieldsExtremeAlongEachRay) {
+  const Volume v = noiseVolume({20, 18, 12}, {1.7, 1.7, 2.5}, 5);
+  HwrcScene scene(v, 48, 48);
+  setupCamera(scene.camera(), v.geometry(), ViewSpec{35, -25, 1.2, false});
+  scene.renderer()->SetBackground(0, 0, 0);
+  scene.mapper()->SetTransferFunction(linearOpacityTf());
+  for (bool maximum : {true, false}) {
+    if (maximum)
+      scene.mapper()->SetBlendModeToMaximumIntensity();
+    else
+      scene.mapper()->SetBlendModeToMinimumIntensity();
+    const RgbaImage image = scene.render();
+    ASSERT_TRUE(scene.mapper()->GetLastError().empty()) << scene.mapper()->GetLastError();
+    const RayExtremeResult r = checkRayExtremes(v, rayCamera(scene.camera(), 48, 48), image,
+                                                maximum, scene.mapper()->GetSampleStep(), 0.05);
+    EXPECT_GT(r.pixels, 100);
+    EXPECT_GT(r.sampledBelow, r.pixels / 4);
+    std::cout << "[ hwrc ] " << (maximum ? "MIP" : "MinIP") << ": " << r.pixels << " rays, worst "
+              << r.worst << " HU beyond the brute-force bound; sampled at the "
+              << "step, " << r.sampledBelow << " would read over 1 HU short\n";
+  }
 }
 
 TEST(Hwrc, MinimumIntensityProjectionMatchesSoftrc) {

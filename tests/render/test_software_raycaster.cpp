@@ -14,6 +14,7 @@
 #include "render/CameraSetup.h"
 #include "render/SoftwareRaycaster.h"
 #include "io/PresetLibrary.h"
+#include "render/RayExtremeCheck.h"
 
 using namespace cardio;
 
@@ -490,6 +491,26 @@ TEST(SoftwareRaycaster, MipAndMinIpPickTheExtremeSample) {
   RaycastSettings mipRef = reference();
   mipRef.blend = BlendMode::Mip;
   EXPECT_LT(ImageError::footprint(rc.render(cam, mip), rc.render(cam, mipRef)).rmse, 1.0);
+}
+
+// MIP and MinIP are the trilinear field's extreme along each ray (core/mpr/LineExtreme), not
+// the best of its samples: against brute force on an anisotropic (1.7 x 1.7 x 2.5 mm) noise
+// volume, oblique, at a coarse step (the step no longer matters), in float and double.
+TEST(SoftwareRaycaster, MipAndMinIpAreTheFieldsExtremeAlongEachRay) {
+  const Volume v = noiseVolume({20, 18, 12}, {1.7, 1.7, 2.5}, 5);
+  const SoftwareRaycaster rc(v, linearOpacityTf());
+  const RayCamera cam = rayCamera(makeCamera(v.geometry(), {35, -25, 1.2, false}), 48, 48);
+  for (Precision precision : {Precision::Float, Precision::Double})
+    for (BlendMode blend : {BlendMode::Mip, BlendMode::MinIp}) {
+      RaycastSettings s = softrc(1.0);
+      s.background = {0, 0, 0};
+      s.precision = precision;
+      s.blend = blend;
+      const RayExtremeResult r =
+          checkRayExtremes(v, cam, rc.render(cam, s), blend == BlendMode::Mip, 0.5, 0.01);
+      EXPECT_GT(r.pixels, 100);
+      EXPECT_GT(r.sampledBelow, r.pixels / 4);  // half-voxel samples would have missed these
+    }
 }
 
 // The depth image cuts each ray where the depth says. The expected distance is worked out here

@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/mpr/LineExtreme.h"
 #include "core/mpr/ResliceLattice.h"
 
 namespace cardio {
@@ -104,6 +105,7 @@ struct Job {
   double w;
   const ResliceLattice& l;
   SliceImage& image;
+  bool exactExtremes;  // MIP / MinIP: the field's extreme along the slab, not the samples'
 };
 
 // The samples of pixel (x, y) inside the volume are one run s0..s1 (the line meets the box in
@@ -142,26 +144,68 @@ bool insideRun(const Grid& g, const ResliceLattice& l, const double* inverseStep
   return s0 <= s1;
 }
 
-// Any plane: each pixel's run of samples inside, trilinear (or nearest) at each.
+// The part [s0, s1] of the pixel's slab segment p0 + s stepSample, s in [0, samples - 1],
+// that lies inside the volume; false when none does.
+bool insideSpan(const Grid& g, const ResliceLattice& l, const double* p0, double& s0, double& s1) {
+  s0 = 0;
+  s1 = l.samples - 1;
+  for (int a = 0; a < 3; ++a) {
+    if (l.stepSample[a] == 0) {
+      if (p0[a] < -0.5 || p0[a] > g.border[a]) return false;
+      continue;
+    }
+    const double t0 = (-0.5 - p0[a]) / l.stepSample[a],
+                 t1 = (g.border[a] - p0[a]) / l.stepSample[a];
+    s0 = std::max(s0, std::min(t0, t1));
+    s1 = std::min(s1, std::max(t0, t1));
+  }
+  return s0 <= s1;
+}
+
+// MIP / MinIP: the field's exact extreme along the inside part of the slab segment
+// (core/mpr/LineExtreme), not the best of its samples.
+template <bool Linear, bool Blend, bool Maximum>
+bool slabExtreme(const Job& job, const double* p0, double& value) {
+  double s0, s1;
+  if (!insideSpan(job.a, job.l, p0, s0, s1)) return false;
+  const Grid& a = job.a;
+  const int16_t* va = a.voxels;
+  const int16_t* vb = job.b.voxels;
+  const double w = job.w;
+  value = lineExtreme<double, Maximum, !Linear>(
+      a.n, a.stride, p0, job.l.stepSample.data(), s0, s1,
+      [&](std::ptrdiff_t o) { return Blend ? (1 - w) * va[o] + w * vb[o] : double(va[o]); });
+  return true;
+}
+
+// Any plane: each pixel's run of samples inside, trilinear (or nearest) at each; MIP and MinIP
+// the exact extreme along the slab.
 template <bool Linear, bool Blend, SlabMode Mode>
 void generalRows(const Job& job, int y0, int y1) {
   const ResliceLattice& l = job.l;
   double inverseStep[3];
   for (int a = 0; a < 3; ++a) inverseStep[a] = l.stepSample[a] ? 1.0 / l.stepSample[a] : 0.0;
+  const bool extreme = job.exactExtremes && (Mode == SlabMode::Mip || Mode == SlabMode::MinIp);
   for (int y = y0; y < y1; ++y)
     for (int x = 0; x < job.image.width(); ++x) {
       const double p0[3] = {l.origin[0] + x * l.stepX[0] + y * l.stepY[0],
                             l.origin[1] + x * l.stepX[1] + y * l.stepY[1],
                             l.origin[2] + x * l.stepX[2] + y * l.stepY[2]};
-      int s0, s1;
-      if (!insideRun(job.a, l, inverseStep, p0, s0, s1)) continue;
-      double acc = Fold<Mode>::start();
-      for (int s = s0; s <= s1; ++s) {
-        const double p[3] = {p0[0] + s * l.stepSample[0], p0[1] + s * l.stepSample[1],
-                             p0[2] + s * l.stepSample[2]};
-        acc = Fold<Mode>::add(acc, sampleAt<Linear, Blend>(job.a, job.b, job.w, p));
+      double value;
+      if (extreme) {
+        if (!slabExtreme<Linear, Blend, Mode == SlabMode::Mip>(job, p0, value)) continue;
+      } else {
+        int s0, s1;
+        if (!insideRun(job.a, l, inverseStep, p0, s0, s1)) continue;
+        double acc = Fold<Mode>::start();
+        for (int s = s0; s <= s1; ++s) {
+          const double p[3] = {p0[0] + s * l.stepSample[0], p0[1] + s * l.stepSample[1],
+                               p0[2] + s * l.stepSample[2]};
+          acc = Fold<Mode>::add(acc, sampleAt<Linear, Blend>(job.a, job.b, job.w, p));
+        }
+        value = Fold<Mode>::result(acc, s1 - s0 + 1);
       }
-      job.image.at(x, y) = Fold<Mode>::result(acc, s1 - s0 + 1);
+      job.image.at(x, y) = static_cast<float>(value);
       job.image.insideMask()[std::size_t(y) * job.image.width() + x] = 1;
     }
 }
@@ -187,6 +231,33 @@ AxisSample axisSample(double c, int n, bool linear) {
   return s;
 }
 
+// The depths (voxel coordinates along the slab's axis `az`) an aligned slab is taken at: the
+// lattice's samples, or for MIP and MinIP where the field along the normal can peak: the inside
+// part's two ends and every voxel plane between them (linear: the field is linear in between),
+// or every voxel plane whose voxels the part meets (nearest).
+std::vector<double> slabDepths(const ResliceLattice& l, int az, int n, SlabMode mode, bool linear,
+                               bool exact) {
+  std::vector<double> depths;
+  if (!exact || (mode != SlabMode::Mip && mode != SlabMode::MinIp)) {
+    for (int s = 0; s < l.samples; ++s) depths.push_back(l.origin[az] + s * l.stepSample[az]);
+    return depths;
+  }
+  const double z0 = l.origin[az], z1 = z0 + (l.samples - 1) * l.stepSample[az];
+  const double lo = std::max(std::min(z0, z1), -0.5), hi = std::min(std::max(z0, z1), n - 0.5);
+  if (lo > hi) return depths;
+  if (!linear) {
+    const int first = std::clamp(static_cast<int>(std::floor(lo + 0.5)), 0, n - 1);
+    const int last = std::clamp(static_cast<int>(std::floor(hi + 0.5)), 0, n - 1);
+    for (int k = first; k <= last; ++k) depths.push_back(k);
+    return depths;
+  }
+  depths.push_back(lo);
+  for (int k = std::max(0, static_cast<int>(std::floor(lo)) + 1); k < hi && k <= n - 1; ++k)
+    depths.push_back(k);
+  depths.push_back(hi);
+  return depths;
+}
+
 // A plane whose rows, columns and slab samples each run along one voxel axis (axis-aligned, any
 // spacing): the interpolation separates. Per row and slab sample the voxel line along the
 // columns' axis is interpolated once across the other two axes, then each pixel interpolates
@@ -208,13 +279,14 @@ void alignedRows(const Job& job, const int axes[3], int y0, int y1) {
   }
   if (last < first) return;
   std::vector<double> line(g.n[ax] + 1), acc(width);
+  const std::vector<double> depths = slabDepths(l, az, g.n[az], Mode, Linear, job.exactExtremes);
   for (int y = y0; y < y1; ++y) {
     const AxisSample row = axisSample(l.origin[ay] + y * l.stepY[ay], g.n[ay], Linear);
     if (!row.inside) continue;
     std::fill(acc.begin(), acc.end(), Fold<Mode>::start());
     int count = 0;
-    for (int s = 0; s < l.samples; ++s) {
-      const AxisSample depth = axisSample(l.origin[az] + s * l.stepSample[az], g.n[az], Linear);
+    for (double z : depths) {
+      const AxisSample depth = axisSample(z, g.n[az], Linear);
       if (!depth.inside) continue;
       ++count;
       const std::ptrdiff_t base = row.lower * stride[ay] + depth.lower * stride[az];
@@ -304,7 +376,7 @@ SliceImage run(const Reslicer::Options& o, const Volume& a, const Volume& b, dou
   const ResliceLattice lattice = ResliceLattice::build(a.geometry(), plane, o.slabMm, o.mode);
   const Grid ga(a), gb(b);
   SliceImage image(plane.width(), plane.height(), o.padding);
-  const Job job{ga, gb, w, lattice, image};
+  const Job job{ga, gb, w, lattice, image, !o.sampledExtremes};
   const int threads =
       std::clamp(o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()),
                  1, plane.height());

@@ -1,7 +1,10 @@
 #pragma once
 // Multiplanar reformatting on the CPU: a ReslicePlane sampled through a volume (or through a
 // cardiac time of a 4D series), nearest or trilinear in HU, thin or as a thick slab (MIP, MinIP,
-// mean), on several threads (rows split evenly between them). Planes whose rows, columns and
+// mean), on several threads (rows split evenly between them). A MIP or MinIP slab is the
+// field's exact extreme along each pixel's slab segment (core/mpr/LineExtreme: at the cell
+// faces and the cubic's stationary points), not the best of its samples; a mean slab averages
+// the lattice's samples. Planes whose rows, columns and
 // slab run along voxel axes take a separable kernel (each voxel line interpolated once per row
 // and slab sample); any other plane is sampled trilinearly point by point.
 //
@@ -29,6 +32,9 @@ class Reslicer {
     double slabMm = 0;         // slab thickness along the normal; ignored by Thin
     float padding = -1024.0f;  // HU of pixels outside the volume
     int threads = 0;           // 0: one per hardware thread
+    // MIP and MinIP fold the lattice's samples instead of taking the field's exact extreme:
+    // the sampled fold of before, kept as the benchmark's baseline (bench --suite mpr).
+    bool sampledExtremes = false;
   };
 
   Reslicer() = default;
